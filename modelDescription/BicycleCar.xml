@@ -1,0 +1,270 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="BicycleCar" guid="{e3c550d9-9289-5d20-b291-cedfe82004a6}" description="Bicycle car: body bounce and pitch on front and rear wheels (thesis §2.2.3, matrices 2.18–2.20)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="BicycleCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error: what was wrong (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal (always logged)"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="542.5" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitchInertia" valueReference="1" description="Pitch moment of inertia of the body" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" start="1100" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.wheel.mass" valueReference="2" description="Mass of the front wheel" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.wheel.mass" valueReference="3" description="Mass of the rear wheel" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.distance" valueReference="4" description="Distance a1 from the centre of gravity to the front axle" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="1.4" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.distance" valueReference="5" description="Distance a2 from the centre of gravity to the rear axle" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="1.47" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.suspension.stiffness" valueReference="6" description="Stiffness of the front suspension" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="10000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.suspension.damping" valueReference="7" description="Viscous damping of the front suspension (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.suspension.stiffness" valueReference="8" description="Stiffness of the rear suspension" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="10000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.suspension.damping" valueReference="9" description="Viscous damping of the rear suspension (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.tire.stiffness" valueReference="10" description="Stiffness of the front tire" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="150000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.tire.damping" valueReference="11" description="Viscous damping of the front tire (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.tire.stiffness" valueReference="12" description="Stiffness of the rear tire" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="150000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.tire.damping" valueReference="13" description="Viscous damping of the rear tire (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh.alpha" valueReference="14" description="Rayleigh damping on the mass matrix, C += alpha M (damps absolute velocities)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh.beta" valueReference="15" description="Rayleigh damping on the stiffness matrix, applied per element: c_eff = c + beta k" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.08" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.z" valueReference="16" description="Initial value of body.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.pitch" valueReference="17" description="Initial value of body.pitch (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.front.wheel.z" valueReference="18" description="Initial value of front.wheel.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.rear.wheel.z" valueReference="19" description="Initial value of rear.wheel.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.v" valueReference="20" description="Initial value of body.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.pitchRate" valueReference="21" description="Initial value of body.pitchRate (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.front.wheel.v" valueReference="22" description="Initial value of front.wheel.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.rear.wheel.v" valueReference="23" description="Initial value of rear.wheel.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.road.z" valueReference="24" description="Road elevation under the front wheel, positive up" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.road.v" valueReference="25" description="Vertical velocity of the road under the front wheel (time derivative of front.road.z)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.road.z" valueReference="26" description="Road elevation under the rear wheel, positive up" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.road.v" valueReference="27" description="Vertical velocity of the road under the rear wheel (time derivative of rear.road.z)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="28" description="Vertical displacement of the body from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.v" valueReference="29" description="Vertical velocity of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.a" valueReference="30" description="Vertical acceleration of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch" valueReference="31" description="Pitch angle of the body, positive when the front goes down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitchRate" valueReference="32" description="Pitch rate of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitchAcc" valueReference="33" description="Pitch acceleration of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.wheel.z" valueReference="34" description="Vertical displacement of the front wheel from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.wheel.v" valueReference="35" description="Vertical velocity of the front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.wheel.a" valueReference="36" description="Vertical acceleration of the front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.wheel.z" valueReference="37" description="Vertical displacement of the rear wheel from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.wheel.v" valueReference="38" description="Vertical velocity of the rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.wheel.a" valueReference="39" description="Vertical acceleration of the rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.suspension.deflection" valueReference="40" description="Deflection of the front suspension: body point minus wheel, positive = extension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.suspension.deflection" valueReference="41" description="Deflection of the rear suspension: body point minus wheel, positive = extension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.tire.deflection" valueReference="42" description="Deflection of the front tire: wheel minus road, positive = extension (unloading)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.tire.deflection" valueReference="43" description="Deflection of the rear tire: wheel minus road, positive = extension (unloading)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.tire.force" valueReference="44" description="Dynamic load of the front tire on the road, -(k e + (c + beta k) de/dt), positive = more load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.tire.force" valueReference="45" description="Dynamic load of the rear tire on the road, -(k e + (c + beta k) de/dt), positive = more load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[1]" valueReference="46" description="Undamped natural frequency 1 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[2]" valueReference="47" description="Undamped natural frequency 2 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[3]" valueReference="48" description="Undamped natural frequency 3 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[4]" valueReference="49" description="Undamped natural frequency 4 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[1]" valueReference="50" description="Modal damping ratio of mode 1: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[2]" valueReference="51" description="Modal damping ratio of mode 2: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[3]" valueReference="52" description="Modal damping ratio of mode 3: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[4]" valueReference="53" description="Modal damping ratio of mode 4: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies="25 26" dependenciesKind="tunable tunable"/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies="27 28" dependenciesKind="tunable tunable"/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies="25" dependenciesKind="constant"/>
+      <Unknown index="44" dependencies="27" dependenciesKind="constant"/>
+      <Unknown index="45" dependencies="25 26" dependenciesKind="tunable tunable"/>
+      <Unknown index="46" dependencies="27 28" dependenciesKind="tunable tunable"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="29" dependencies="17"/>
+      <Unknown index="30" dependencies="21"/>
+      <Unknown index="31" dependencies="1 5 6 7 8 9 10 15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="32" dependencies="18"/>
+      <Unknown index="33" dependencies="22"/>
+      <Unknown index="34" dependencies="2 5 6 7 8 9 10 15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="35" dependencies="19"/>
+      <Unknown index="36" dependencies="23"/>
+      <Unknown index="37" dependencies="3 5 7 8 11 12 15 16 17 18 19 21 22 23 25 26"/>
+      <Unknown index="38" dependencies="20"/>
+      <Unknown index="39" dependencies="24"/>
+      <Unknown index="40" dependencies="4 6 9 10 13 14 15 16 17 18 20 21 22 24 27 28"/>
+      <Unknown index="41" dependencies="5 17 18 19"/>
+      <Unknown index="42" dependencies="6 17 18 20"/>
+      <Unknown index="43" dependencies="19 25"/>
+      <Unknown index="44" dependencies="20 27"/>
+      <Unknown index="45" dependencies="11 12 16 19 23 25 26"/>
+      <Unknown index="46" dependencies="13 14 16 20 24 27 28"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 9 11 13"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 9 11 13"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 9 11 13"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 9 11 13"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

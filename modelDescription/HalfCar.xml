@@ -1,0 +1,276 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{21605233-4c3b-58eb-aaec-a2039263574c}" description="Half car: body bounce and roll on left and right wheels, with anti-roll bar (thesis §2.2.4, matrices 2.27–2.29)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error: what was wrong (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal (always logged)"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="542.5" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.rollInertia" valueReference="1" description="Roll moment of inertia of the body" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" start="820" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.wheel.mass" valueReference="2" description="Mass of the left wheel" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.wheel.mass" valueReference="3" description="Mass of the right wheel" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.distance" valueReference="4" description="Lateral distance b1 from the centre of gravity to the left wheel" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.7" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.distance" valueReference="5" description="Lateral distance b2 from the centre of gravity to the right wheel" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.75" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.suspension.stiffness" valueReference="6" description="Stiffness of the left suspension" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="10000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.suspension.damping" valueReference="7" description="Viscous damping of the left suspension (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.suspension.stiffness" valueReference="8" description="Stiffness of the right suspension" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="10000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.suspension.damping" valueReference="9" description="Viscous damping of the right suspension (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.tire.stiffness" valueReference="10" description="Stiffness of the left tire" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="150000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.tire.damping" valueReference="11" description="Viscous damping of the left tire (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.tire.stiffness" valueReference="12" description="Stiffness of the right tire" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="150000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.tire.damping" valueReference="13" description="Viscous damping of the right tire (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="antiroll.stiffness" valueReference="14" description="Stiffness of the anti-roll bar" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/rad" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh.alpha" valueReference="15" description="Rayleigh damping on the mass matrix, C += alpha M (damps absolute velocities)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh.beta" valueReference="16" description="Rayleigh damping on the stiffness matrix, applied per element: c_eff = c + beta k" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.08" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.z" valueReference="17" description="Initial value of body.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.roll" valueReference="18" description="Initial value of body.roll (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.left.wheel.z" valueReference="19" description="Initial value of left.wheel.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.right.wheel.z" valueReference="20" description="Initial value of right.wheel.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.v" valueReference="21" description="Initial value of body.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.rollRate" valueReference="22" description="Initial value of body.rollRate (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.left.wheel.v" valueReference="23" description="Initial value of left.wheel.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.right.wheel.v" valueReference="24" description="Initial value of right.wheel.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.road.z" valueReference="25" description="Road elevation under the left wheel, positive up" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.road.v" valueReference="26" description="Vertical velocity of the road under the left wheel (time derivative of left.road.z)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.road.z" valueReference="27" description="Road elevation under the right wheel, positive up" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.road.v" valueReference="28" description="Vertical velocity of the road under the right wheel (time derivative of right.road.z)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="29" description="Vertical displacement of the body from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.v" valueReference="30" description="Vertical velocity of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.a" valueReference="31" description="Vertical acceleration of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.roll" valueReference="32" description="Roll angle of the body, positive when the left side goes up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.rollRate" valueReference="33" description="Roll rate of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.rollAcc" valueReference="34" description="Roll acceleration of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.wheel.z" valueReference="35" description="Vertical displacement of the left wheel from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.wheel.v" valueReference="36" description="Vertical velocity of the left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.wheel.a" valueReference="37" description="Vertical acceleration of the left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.wheel.z" valueReference="38" description="Vertical displacement of the right wheel from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.wheel.v" valueReference="39" description="Vertical velocity of the right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.wheel.a" valueReference="40" description="Vertical acceleration of the right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.suspension.deflection" valueReference="41" description="Deflection of the left suspension: body point minus wheel, positive = extension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.suspension.deflection" valueReference="42" description="Deflection of the right suspension: body point minus wheel, positive = extension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.tire.deflection" valueReference="43" description="Deflection of the left tire: wheel minus road, positive = extension (unloading)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.tire.deflection" valueReference="44" description="Deflection of the right tire: wheel minus road, positive = extension (unloading)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="left.tire.force" valueReference="45" description="Dynamic load of the left tire on the road, -(k e + (c + beta k) de/dt), positive = more load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="right.tire.force" valueReference="46" description="Dynamic load of the right tire on the road, -(k e + (c + beta k) de/dt), positive = more load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[1]" valueReference="47" description="Undamped natural frequency 1 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[2]" valueReference="48" description="Undamped natural frequency 2 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[3]" valueReference="49" description="Undamped natural frequency 3 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[4]" valueReference="50" description="Undamped natural frequency 4 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[1]" valueReference="51" description="Modal damping ratio of mode 1: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[2]" valueReference="52" description="Modal damping ratio of mode 2: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[3]" valueReference="53" description="Modal damping ratio of mode 3: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[4]" valueReference="54" description="Modal damping ratio of mode 4: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies="26 27" dependenciesKind="tunable tunable"/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies="28 29" dependenciesKind="tunable tunable"/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies="26" dependenciesKind="constant"/>
+      <Unknown index="45" dependencies="28" dependenciesKind="constant"/>
+      <Unknown index="46" dependencies="26 27" dependenciesKind="tunable tunable"/>
+      <Unknown index="47" dependencies="28 29" dependenciesKind="tunable tunable"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="30" dependencies="18"/>
+      <Unknown index="31" dependencies="22"/>
+      <Unknown index="32" dependencies="1 5 6 7 8 9 10 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="33" dependencies="19"/>
+      <Unknown index="34" dependencies="23"/>
+      <Unknown index="35" dependencies="2 5 6 7 8 9 10 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="36" dependencies="20"/>
+      <Unknown index="37" dependencies="24"/>
+      <Unknown index="38" dependencies="3 5 7 8 11 12 16 17 18 19 20 22 23 24 26 27"/>
+      <Unknown index="39" dependencies="21"/>
+      <Unknown index="40" dependencies="25"/>
+      <Unknown index="41" dependencies="4 6 9 10 13 14 16 17 18 19 21 22 23 25 28 29"/>
+      <Unknown index="42" dependencies="5 18 19 20"/>
+      <Unknown index="43" dependencies="6 18 19 21"/>
+      <Unknown index="44" dependencies="20 26"/>
+      <Unknown index="45" dependencies="21 28"/>
+      <Unknown index="46" dependencies="11 12 17 20 24 26 27"/>
+      <Unknown index="47" dependencies="13 14 17 21 25 28 29"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 9 11 13 15"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 9 11 13 15"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 9 11 13 15"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 9 11 13 15"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,107 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar1DOF" guid="{a5cee7dc-1014-5f73-bb42-b643a2936ee4}" description="Quarter car, one degree of freedom: body bounce on a suspension resting on the road (thesis §2.2.1, eq. 2.4–2.5)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuarterCar1DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error: what was wrong (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal (always logged)"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="271.25" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.stiffness" valueReference="1" description="Stiffness of the suspension" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="10000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.damping" valueReference="2" description="Viscous damping of the suspension (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh.alpha" valueReference="3" description="Rayleigh damping on the mass matrix, C += alpha M (damps absolute velocities)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh.beta" valueReference="4" description="Rayleigh damping on the stiffness matrix, applied per element: c_eff = c + beta k" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.08" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.z" valueReference="5" description="Initial value of body.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.v" valueReference="6" description="Initial value of body.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.z" valueReference="7" description="Road elevation under the car, positive up" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.v" valueReference="8" description="Vertical velocity of the road under the car (time derivative of road.z)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="9" description="Vertical displacement of the body from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.v" valueReference="10" description="Vertical velocity of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.a" valueReference="11" description="Vertical acceleration of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.deflection" valueReference="12" description="Deflection of the suspension: body minus road, positive = extension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[1]" valueReference="13" description="Undamped natural frequency 1 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[1]" valueReference="14" description="Modal damping ratio of mode 1: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies="8 9" dependenciesKind="tunable tunable"/>
+      <Unknown index="13" dependencies="8" dependenciesKind="constant"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="10" dependencies="6"/>
+      <Unknown index="11" dependencies="7"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="13" dependencies="6 8"/>
+      <Unknown index="14" dependencies="1 2"/>
+      <Unknown index="15" dependencies="1 2 3 4 5"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,158 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2DOF" guid="{86d8036b-4a87-5fba-8175-c5c5d99bca2f}" description="Quarter car, two degrees of freedom: body and wheel bounce (thesis §2.2.2, eq. 2.6–2.12)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuarterCar2DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error: what was wrong (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal (always logged)"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="271.25" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.mass" valueReference="1" description="Mass of the wheel" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.stiffness" valueReference="2" description="Stiffness of the suspension" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="10000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.damping" valueReference="3" description="Viscous damping of the suspension (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.stiffness" valueReference="4" description="Stiffness of the tire" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="150000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.damping" valueReference="5" description="Viscous damping of the tire (in addition to rayleigh.beta times its stiffness)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh.alpha" valueReference="6" description="Rayleigh damping on the mass matrix, C += alpha M (damps absolute velocities)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh.beta" valueReference="7" description="Rayleigh damping on the stiffness matrix, applied per element: c_eff = c + beta k" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.08" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.z" valueReference="8" description="Initial value of body.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.wheel.z" valueReference="9" description="Initial value of wheel.z (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.body.v" valueReference="10" description="Initial value of body.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.wheel.v" valueReference="11" description="Initial value of wheel.v (deviation from static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.z" valueReference="12" description="Road elevation under the wheel, positive up" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.v" valueReference="13" description="Vertical velocity of the road under the wheel (time derivative of road.z)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="14" description="Vertical displacement of the body from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.v" valueReference="15" description="Vertical velocity of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.a" valueReference="16" description="Vertical acceleration of the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.z" valueReference="17" description="Vertical displacement of the wheel from static equilibrium, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.v" valueReference="18" description="Vertical velocity of the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.a" valueReference="19" description="Vertical acceleration of the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.deflection" valueReference="20" description="Deflection of the suspension: body point minus wheel, positive = extension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.deflection" valueReference="21" description="Deflection of the tire: wheel minus road, positive = extension (unloading)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.force" valueReference="22" description="Dynamic load of the tire on the road, -(k e + (c + beta k) de/dt), positive = more load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[1]" valueReference="23" description="Undamped natural frequency 1 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.omega[2]" valueReference="24" description="Undamped natural frequency 2 (ascending), from det(K - omega^2 M) = 0" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[1]" valueReference="25" description="Modal damping ratio of mode 1: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.zeta[2]" valueReference="26" description="Modal damping ratio of mode 2: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies="13 14" dependenciesKind="tunable tunable"/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies="13" dependenciesKind="constant"/>
+      <Unknown index="23" dependencies="13 14" dependenciesKind="tunable tunable"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="15" dependencies="9"/>
+      <Unknown index="16" dependencies="11"/>
+      <Unknown index="17" dependencies="1 3 4 7 8 9 10 11 12"/>
+      <Unknown index="18" dependencies="10"/>
+      <Unknown index="19" dependencies="12"/>
+      <Unknown index="20" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
+      <Unknown index="21" dependencies="9 10"/>
+      <Unknown index="22" dependencies="10 13"/>
+      <Unknown index="23" dependencies="5 6 8 10 12 13 14"/>
+      <Unknown index="24" dependencies="1 2 3 5"/>
+      <Unknown index="25" dependencies="1 2 3 5"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,177 @@
+//! The `documentation/index.html` of an FMU: equations, elements, default matrices, natural
+//! frequencies and the full variable table, all from the model's spec.
+
+use std::fmt::Write;
+
+use nalgebra::DMatrix;
+
+use crate::fmi2::{CAPABILITIES, LOG_CATEGORIES};
+use crate::model::Coef;
+use crate::simulator::Simulator;
+use crate::spec::{Causality, Spec};
+use crate::system::Mechanics;
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn matrix(title: &str, m: &DMatrix<f64>) -> String {
+    let mut html = format!("<figure><figcaption>{title}</figcaption><table class=\"matrix\">");
+    for r in 0..m.nrows() {
+        html += "<tr>";
+        for c in 0..m.ncols() {
+            let _ = write!(html, "<td>{}</td>", m[(r, c)]);
+        }
+        html += "</tr>";
+    }
+    html + "</table></figure>"
+}
+
+/// `g` of an element in words, e.g. `body.z - 1.4 body.pitch - front.wheel.z`.
+fn geometry(spec: &Spec, element: usize) -> String {
+    let def = &spec.def.elements[element];
+    let mut terms = Vec::new();
+    for &(i, coef) in def.geometry {
+        let name = &spec.states[i].0;
+        terms.push(match coef {
+            Coef::Const(c) if c == 1.0 => format!("+ {name}"),
+            Coef::Const(c) if c == -1.0 => format!("- {name}"),
+            Coef::Const(c) => format!("{c:+} {name}"),
+            Coef::Scaled(s, p) if s < 0.0 => format!("- {}{p}·{name}", if s == -1.0 { String::new() } else { format!("{} ", -s) }),
+            Coef::Scaled(s, p) => format!("+ {}{p}·{name}", if s == 1.0 { String::new() } else { format!("{s} ") }),
+        });
+    }
+    if let Some(r) = def.road {
+        terms.push(format!("- {}", spec.inputs[2 * r].0));
+    }
+    let text = terms.join(" ");
+    text.strip_prefix("+ ").unwrap_or(&text).to_string()
+}
+
+pub fn documentation(spec: &'static Spec) -> String {
+    let def = spec.def;
+    let mut sim = Simulator::new(spec);
+    let mech = Mechanics::assemble(spec, sim.parameters());
+    let modes = sim.modes().clone();
+    let mut html = String::new();
+    let _ = write!(
+        html,
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{name}</title>
+<style>
+body {{ font-family: system-ui, sans-serif; max-width: 72em; margin: 2em auto; padding: 0 1em; line-height: 1.45; }}
+table {{ border-collapse: collapse; margin: 0.5em 0 1.5em; }}
+td, th {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
+th {{ background: #eee; }}
+table.matrix td {{ border: none; text-align: right; font-family: monospace; }}
+figure {{ display: inline-block; margin: 0 2em 1em 0; }}
+code {{ background: #f4f4f4; padding: 0 0.2em; }}
+</style></head><body>
+<h1>{name}</h1>
+<p>{description} ({source}). FMI 2.0 Co-Simulation FMU.</p>
+<h2>Equations</h2>
+<p>Coordinates <code>q = [{coords}]</code> are vertical displacements (m) and angles (rad) from static
+equilibrium, positive up, so gravity does not appear. Each element is a linear spring <code>k</code>
+with a parallel damper <code>c</code>; its extension is <code>e = g·q</code> (minus the road elevation
+for an element that rests on the road) and its force on the system is <code>-(k e + c_eff ė)</code>
+along <code>g</code>, with <code>c_eff = c + rayleigh.beta · k</code>. Assembly:</p>
+<p><code>M q̈ + C q̇ + K q = K_r z_road + C_r v_road</code>,
+<code>K = Σ k g gᵀ</code>, <code>C = Σ c_eff g gᵀ + rayleigh.alpha · M</code>,
+<code>K_r = Σ k g</code> and <code>C_r = Σ c_eff g</code> over the elements on each road.</p>
+<p>In state space, <code>x = [q, q̇]</code>, <code>u = [{inputs}]</code>:
+<code>ẋ = A x + B u</code>, outputs <code>y = C x + D u</code>. <code>fmi2DoStep</code> advances
+<code>x⁺ = Φ(h) x + Γ(h) u</code> with <code>[[Φ, Γ], [0, I]] = exp([[A, B], [0, 0]] h)</code>: exact
+for inputs held over the step, at any step size, variable steps included. Φ and Γ are computed
+once per step size and parameter set.</p>
+<h2>Elements</h2>
+<table><tr><th>element</th><th>kind</th><th>extension e</th><th>stiffness</th><th>damping</th></tr>
+"#,
+        name = def.name,
+        description = escape(def.description),
+        source = escape(def.source),
+        coords = spec.states[..spec.dof()].iter().map(|s| s.0.as_str()).collect::<Vec<_>>().join(", "),
+        inputs = spec.inputs.iter().map(|s| s.0.as_str()).collect::<Vec<_>>().join(", "),
+    );
+    for (i, e) in spec.elements.iter().enumerate() {
+        let damping = e.damping.map_or("(Rayleigh only)".to_string(), |d| spec.parameters[d].name.clone());
+        let _ = writeln!(
+            html,
+            "<tr><td>{}</td><td>{:?}</td><td><code>{}</code></td><td>{}</td><td>{}</td></tr>",
+            e.def.label,
+            e.def.kind,
+            escape(&geometry(spec, i)),
+            spec.parameters[e.stiffness].name,
+            damping
+        );
+    }
+    html += "</table>\n<h2>Matrices at the default parameters</h2>\n";
+    html += &matrix("M", &DMatrix::from_diagonal(&mech.mass));
+    html += &matrix("K", &mech.stiffness);
+    html += &matrix("C", &mech.damping);
+    html += &matrix("K_r", &mech.road_stiffness);
+    html += &matrix("C_r", &mech.road_damping);
+    html += "\n<h2>Modes at the default parameters</h2>\n<table><tr><th>mode</th><th>ω (rad/s)</th><th>f (Hz)</th><th>ζ</th></tr>\n";
+    for (k, (w, z)) in modes.omega.iter().zip(&modes.zeta).enumerate() {
+        let _ = writeln!(
+            html,
+            "<tr><td>{}</td><td>{w:.4}</td><td>{:.4}</td><td>{z:.4}</td></tr>",
+            k + 1,
+            w / std::f64::consts::TAU
+        );
+    }
+    html += "</table>\n<h2>Variables</h2>\n<table><tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>default</th><th>description</th></tr>\n";
+    for (vr, v) in spec.variables.iter().enumerate() {
+        let start = v.start.map_or(String::new(), |s| s.to_string());
+        let _ = writeln!(
+            html,
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{start}</td><td>{}</td></tr>",
+            escape(&v.name),
+            v.causality,
+            v.variability,
+            escape(v.unit.name()),
+            escape(&v.description)
+        );
+    }
+    let c = &CAPABILITIES;
+    let _ = write!(
+        html,
+        r#"</table>
+<h2>Use</h2>
+<ul>
+<li>Physical parameters are tunable: a change between steps takes effect from the next step, the
+state stays continuous. Values must be finite; masses, inertias and distances &gt; 0; stiffnesses,
+dampings and Rayleigh coefficients ≥ 0. A refused value changes nothing and the call returns
+<code>fmi2Error</code> with a logged reason.</li>
+<li>Start from a displaced state by setting <code>start.*</code> parameters before
+<code>fmi2ExitInitializationMode</code>; <code>modal.omega[k]</code> and <code>modal.zeta[k]</code> give the
+modes to compare a free vibration with.</li>
+<li>An importer that does not connect <code>…road.v</code> leaves it at 0.</li>
+<li>{calc} calculated parameters; outputs read after <code>fmi2SetReal</code> of inputs reflect those inputs.</li>
+</ul>
+<h2>Capabilities</h2>
+<table>
+<tr><td>canHandleVariableCommunicationStepSize</td><td>{vs}</td></tr>
+<tr><td>canInterpolateInputs</td><td>{ii}</td></tr>
+<tr><td>maxOutputDerivativeOrder</td><td>{mo}</td></tr>
+<tr><td>canGetAndSetFMUstate</td><td>{gs}</td></tr>
+<tr><td>canSerializeFMUstate</td><td>{ss}</td></tr>
+<tr><td>providesDirectionalDerivative</td><td>{dd}</td></tr>
+</table>
+<h2>Logging</h2>
+<p>Every rejected call logs a message naming the function, the variable and the value. Categories:</p>
+<ul>
+"#,
+        calc = spec.variables.iter().filter(|v| v.causality == Causality::CalculatedParameter).count(),
+        vs = c.can_handle_variable_communication_step_size,
+        ii = c.can_interpolate_inputs,
+        mo = c.max_output_derivative_order,
+        gs = c.can_get_and_set_fmu_state,
+        ss = c.can_serialize_fmu_state,
+        dd = c.provides_directional_derivative,
+    );
+    for (name, description) in LOG_CATEGORIES {
+        let _ = writeln!(html, "<li><code>{name}</code>: {}</li>", escape(description));
+    }
+    let _ = write!(html, "</ul>\n<p>GUID <code>{}</code>.</p>\n</body></html>\n", spec.guid);
+    html
+}

@@ -1,0 +1,391 @@
+//! An FMU instance: the simulator plus the FMI state machine and the logger.
+
+use std::ffi::{CString, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use super::*;
+use crate::simulator::Simulator;
+use crate::spec::{Causality, Role, Spec, Variability, Variable};
+
+/// States of the FMI 2.0 Co-Simulation state machine that this synchronous FMU can be in.
+/// (It never returns `fmi2Pending` or `fmi2Discard` and a rejected call changes nothing, so
+/// stepInProgress, stepFailed, stepCanceled and error do not occur.)
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    Fatal,
+}
+
+impl State {
+    const fn bit(self) -> u8 {
+        1 << self as u8
+    }
+}
+
+/// A set of states in which a function may be called.
+#[derive(Clone, Copy)]
+pub struct Allowed(u8);
+
+impl Allowed {
+    pub const fn of(states: &[State]) -> Allowed {
+        let mut bits = 0;
+        let mut i = 0;
+        while i < states.len() {
+            bits |= states[i].bit();
+            i += 1;
+        }
+        Allowed(bits)
+    }
+
+    fn contains(self, state: State) -> bool {
+        self.0 & state.bit() != 0
+    }
+}
+
+use State::*;
+
+// The calling-sequence table of FMI 2.0 §4.2.4, restricted to the states above.
+pub const ANY_LIVE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, Terminated]);
+pub const INSTANTIATED: Allowed = Allowed::of(&[Instantiated]);
+pub const INITIALIZING: Allowed = Allowed::of(&[InitializationMode]);
+pub const STEPPING: Allowed = Allowed::of(&[StepComplete]);
+pub const GETTABLE: Allowed = Allowed::of(&[InitializationMode, StepComplete, Terminated]);
+pub const SETTABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
+pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
+pub const FREEABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, Terminated, Fatal]);
+
+const MAGIC: u64 = 0x7269_6465_666d_7532; // "ridefmu2"
+
+/// Bit of a category in [`LOG_CATEGORIES`].
+#[derive(Clone, Copy)]
+pub enum Category {
+    Warning = 0,
+    Error = 1,
+    Fatal = 2,
+    Calls = 3,
+}
+
+const ALL_CATEGORIES: u8 = 0b1111;
+const ALWAYS_LOGGED: u8 = (1 << Category::Error as u8) | (1 << Category::Fatal as u8);
+
+#[derive(Clone)]
+struct Logger {
+    callback: unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    enabled: u8,
+}
+
+impl Logger {
+    fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        let bit = 1 << category as u8;
+        if (self.enabled | ALWAYS_LOGGED) & bit == 0 {
+            return;
+        }
+        let category = CString::new(LOG_CATEGORIES[category as usize].0).unwrap_or_default();
+        // The message is a printf format string for the importer: escape '%' so it arrives
+        // as written; an interior NUL would cut it short, so it is replaced.
+        let text = CString::new(message.replace('%', "%%").replace('\0', "\\0")).unwrap_or_default();
+        // SAFETY: the importer promised a callback that takes these C strings for the
+        // lifetime of the instance; the strings outlive the call.
+        unsafe { (self.callback)(self.environment, self.instance_name.as_ptr(), status, category.as_ptr(), text.as_ptr()) }
+    }
+}
+
+pub struct Instance {
+    magic: u64,
+    state: State,
+    logger: Logger,
+    /// Categories enabled at instantiation, restored by `fmi2Reset`.
+    initial_logging: u8,
+    sim: Simulator,
+    stop_time: Option<f64>,
+}
+
+/// Why `fmi2Instantiate` created no instance, and whom to tell.
+pub struct Refusal {
+    pub reason: String,
+    logger: Option<Logger>,
+}
+
+impl Refusal {
+    /// Logs the reason, or prints it when no logger was passed.
+    pub fn report(&self) {
+        match &self.logger {
+            Some(logger) => logger.log(fmi2Error, Category::Error, &self.reason),
+            None => eprintln!("{}", self.reason),
+        }
+    }
+}
+
+impl Instance {
+    /// Checks the arguments of `fmi2Instantiate` and creates the instance.
+    pub fn instantiate(
+        name: Option<&str>,
+        fmu_type: fmi2Type,
+        guid: Option<&str>,
+        functions: Option<&fmi2CallbackFunctions>,
+        logging_on: bool,
+    ) -> Result<Box<Instance>, Refusal> {
+        let silent = |reason: &str| Refusal { reason: format!("fmi2Instantiate: {reason}"), logger: None };
+        let functions = functions.ok_or_else(|| silent("the callback functions pointer is NULL"))?;
+        let callback = functions.logger.ok_or_else(|| silent("the callback functions have no logger"))?;
+        let enabled = if logging_on { ALL_CATEGORIES } else { 0 };
+        let logger = Logger {
+            callback,
+            environment: functions.componentEnvironment,
+            instance_name: CString::new(name.unwrap_or("")).unwrap_or_default(),
+            enabled,
+        };
+        let refusal = |reason: String| Refusal { reason: format!("fmi2Instantiate: {reason}"), logger: Some(logger.clone()) };
+        if name.is_none_or(str::is_empty) {
+            return Err(refusal("the instance name is NULL or empty".into()));
+        }
+        if fmu_type != fmi2CoSimulation {
+            return Err(refusal(format!(
+                "fmuType {fmu_type} is not supported: this FMU implements Co-Simulation (fmuType {fmi2CoSimulation}) only"
+            )));
+        }
+        let Some(spec) = guid.and_then(Spec::by_guid) else {
+            let known: Vec<String> = Spec::all().iter().map(|s| format!("{} {}", s.def.name, s.guid)).collect();
+            return Err(refusal(format!(
+                "fmuGUID {} matches none of the models in this binary ({})",
+                guid.unwrap_or("NULL"),
+                known.join(", ")
+            )));
+        };
+        Ok(Box::new(Instance {
+            magic: MAGIC,
+            state: Instantiated,
+            logger,
+            initial_logging: enabled,
+            sim: Simulator::new(spec),
+            stop_time: None,
+        }))
+    }
+
+    /// The instance behind a component pointer, if it is one of ours and still alive.
+    ///
+    /// # Safety
+    /// `c` must be NULL or a pointer returned by `fmi2Instantiate` (freed ones are detected
+    /// on a best-effort basis only).
+    pub unsafe fn from_handle<'a>(c: *mut c_void) -> Option<&'a mut Instance> {
+        let instance = unsafe { (c as *mut Instance).as_mut()? };
+        (instance.magic == MAGIC).then_some(instance)
+    }
+
+    /// Frees an instance created by [`Instance::instantiate`].
+    ///
+    /// # Safety
+    /// `c` must come from `Box::into_raw` of an instance that is not used afterwards.
+    pub unsafe fn free(c: *mut c_void) {
+        if let Some(instance) = unsafe { Instance::from_handle(c) } {
+            instance.magic = 0;
+            drop(unsafe { Box::from_raw(instance as *mut Instance) });
+        }
+    }
+
+    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        self.logger.log(status, category, message);
+    }
+
+    /// Runs one FMI function: logs the call, checks the calling sequence, runs `body`, and
+    /// turns its error into a logged `fmi2Error` and a panic into `fmi2Fatal`.
+    pub fn call(
+        &mut self,
+        function: &str,
+        allowed: Allowed,
+        arguments: impl FnOnce() -> String,
+        body: impl FnOnce(&mut Instance) -> Result<fmi2Status, String>,
+    ) -> fmi2Status {
+        let outcome = catch_unwind(AssertUnwindSafe(|| {
+            if self.logger.enabled & (1 << Category::Calls as u8) != 0 {
+                self.log(fmi2OK, Category::Calls, &format!("{function}({})", arguments()));
+            }
+            if !allowed.contains(self.state) {
+                return Err(format!("illegal call sequence: {function} is not allowed in state {:?}", self.state));
+            }
+            body(self)
+        }));
+        match outcome {
+            Ok(Ok(status)) => status,
+            Ok(Err(message)) => {
+                self.log(fmi2Error, Category::Error, &format!("{function}: {message}"));
+                fmi2Error
+            }
+            Err(panic) => {
+                self.state = Fatal;
+                let what = panic
+                    .downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| panic.downcast_ref::<String>().cloned())
+                    .unwrap_or_default();
+                self.log(fmi2Fatal, Category::Fatal, &format!("{function}: internal error: {what}"));
+                fmi2Fatal
+            }
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> Result<fmi2Status, String> {
+        let mut bits = 0;
+        for category in categories {
+            let name = category.ok_or("a category name is NULL")?;
+            bits |= match LOG_CATEGORIES.iter().position(|(c, _)| *c == name) {
+                Some(i) if i == LOG_CATEGORIES.len() - 1 => ALL_CATEGORIES,
+                Some(i) => 1 << i,
+                None => {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(c, _)| *c).collect();
+                    return Err(format!("unknown log category \"{name}\" (known: {})", known.join(", ")));
+                }
+            };
+        }
+        if categories.is_empty() {
+            bits = ALL_CATEGORIES;
+        }
+        if on {
+            self.logger.enabled |= bits;
+        } else {
+            self.logger.enabled &= !bits;
+        }
+        Ok(fmi2OK)
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<fmi2Status, String> {
+        if !start.is_finite() {
+            return Err(format!("startTime = {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(format!("stopTime = {stop} must be finite and >= startTime = {start}"));
+            }
+        }
+        self.sim.set_time(start);
+        self.stop_time = stop;
+        Ok(fmi2OK)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<fmi2Status, String> {
+        self.state = InitializationMode;
+        Ok(fmi2OK)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<fmi2Status, String> {
+        self.state = StepComplete;
+        Ok(fmi2OK)
+    }
+
+    pub fn terminate(&mut self) -> Result<fmi2Status, String> {
+        self.state = Terminated;
+        Ok(fmi2OK)
+    }
+
+    pub fn reset(&mut self) -> Result<fmi2Status, String> {
+        self.sim = Simulator::new(self.sim.spec());
+        self.stop_time = None;
+        self.logger.enabled = self.initial_logging;
+        self.state = Instantiated;
+        Ok(fmi2OK)
+    }
+
+    fn variable(&self, vr: fmi2ValueReference) -> Result<&'static Variable, String> {
+        let variables = &self.sim.spec().variables;
+        variables.get(vr as usize).ok_or_else(|| {
+            format!("value reference {vr} is unknown (this model has value references 0 to {})", variables.len() - 1)
+        })
+    }
+
+    /// Whether the variable may be set in the present state (FMI 2.0 §2.2.7).
+    fn check_settable(&self, vr: fmi2ValueReference, v: &Variable) -> Result<(), String> {
+        let settable = match v.causality {
+            Causality::Output | Causality::CalculatedParameter => false,
+            Causality::Input => true,
+            Causality::Parameter => self.state != StepComplete || v.variability == Variability::Tunable,
+        };
+        if settable {
+            return Ok(());
+        }
+        let why = match v.causality {
+            Causality::Output => "it is an output",
+            Causality::CalculatedParameter => "it is a calculated parameter",
+            _ => "it is a fixed parameter, settable only before fmi2ExitInitializationMode",
+        };
+        Err(format!("{} (vr {vr}) cannot be set in state {:?}: {why}", v.name, self.state))
+    }
+
+    pub fn get_real(&mut self, vrs: &[fmi2ValueReference], values: &mut [f64]) -> Result<fmi2Status, String> {
+        for (&vr, value) in vrs.iter().zip(values) {
+            *value = match self.variable(vr)?.role {
+                Role::Parameter(i) => self.sim.parameter(i),
+                Role::Start(i) => self.sim.start(i),
+                Role::Input(i) => self.sim.input(i),
+                Role::Output(i) => self.sim.output(i),
+                Role::ModalOmega(k) => self.sim.modes().omega[k],
+                Role::ModalZeta(k) => self.sim.modes().zeta[k],
+            };
+        }
+        Ok(fmi2OK)
+    }
+
+    /// Sets all values or, if one is refused, none.
+    pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> Result<fmi2Status, String> {
+        let mut parameters = Vec::new();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = self.variable(vr)?;
+            self.check_settable(vr, v)?;
+            if !value.is_finite() {
+                return Err(format!("{} (vr {vr}) = {value} is not finite", v.name));
+            }
+            if let Role::Parameter(i) = v.role {
+                parameters.push((i, value));
+            }
+        }
+        if !parameters.is_empty() {
+            self.sim.set_parameters(&parameters)?;
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            match self.variable(vr)?.role {
+                Role::Start(i) => self.sim.set_start(i, value)?,
+                Role::Input(i) => self.sim.set_input(i, value)?,
+                _ => {}
+            }
+        }
+        Ok(fmi2OK)
+    }
+
+    /// Rejects any value reference: every variable of these models is a Real.
+    pub fn no_variables_of_type(&self, type_name: &str, vrs: &[fmi2ValueReference]) -> Result<fmi2Status, String> {
+        match vrs.first() {
+            None => Ok(fmi2OK),
+            Some(&vr) => Err(format!("value reference {vr} is not a {type_name} variable: this model has only Real variables")),
+        }
+    }
+
+    pub fn do_step(&mut self, current: f64, h: f64) -> Result<fmi2Status, String> {
+        let time = self.sim.time();
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("communicationStepSize = {h} must be finite and > 0"));
+        }
+        // Masters compute communication points in their own way (t0 + n h, or by summing);
+        // only roundoff may separate them from the instance's time.
+        let tolerance = 1e-9 * time.abs().max(h);
+        if !(current - time).abs().le(&tolerance) {
+            return Err(format!("currentCommunicationPoint = {current} differs from the instance time {time}"));
+        }
+        let end = current + h;
+        if let Some(stop) = self.stop_time {
+            if end > stop + 1e-9 * stop.abs().max(h) {
+                return Err(format!("a step from {current} by {h} ends past stopTime = {stop}"));
+            }
+        }
+        self.sim.step(h)?;
+        self.sim.set_time(end);
+        Ok(fmi2OK)
+    }
+
+    pub fn time(&self) -> f64 {
+        self.sim.time()
+    }
+}

@@ -1,0 +1,19 @@
+//! Road-vehicle ride models (quarter car, bicycle car, half car) as exact FMI 2.0
+//! Co-Simulation FMUs.
+//!
+//! A model is data ([`model`], [`models`]); [`spec`] derives its parameters and variables,
+//! [`system`] its matrices, [`engine`] the exact discretization, [`simulator`] runs it and
+//! [`fmi2`] exposes it through the FMI 2.0 C API.
+
+pub mod documentation;
+pub mod engine;
+pub mod fmi2;
+pub mod model;
+pub mod model_description;
+pub mod models;
+pub mod package;
+pub mod simulator;
+pub mod spec;
+pub mod structure;
+pub mod system;
+pub mod units;

@@ -1,0 +1,193 @@
+//! The `modelDescription.xml` of a model, written from the same variable table the FMI layer
+//! serves, so the two cannot disagree. The output is byte-for-byte reproducible (no date).
+
+use std::collections::BTreeSet;
+
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, Event};
+
+use crate::fmi2::{CAPABILITIES, LOG_CATEGORIES};
+use crate::spec::{Causality, Initial, Spec, Variability};
+use crate::structure::{initial_dependencies, output_dependencies};
+
+pub const DEFAULT_START_TIME: f64 = 0.0;
+pub const DEFAULT_STOP_TIME: f64 = 10.0;
+pub const DEFAULT_STEP_SIZE: f64 = 0.001;
+
+fn flag(b: bool) -> &'static str {
+    if b { "true" } else { "false" }
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Calculated => "calculated",
+    }
+}
+
+/// Space-separated 1-based variable indices.
+fn indices(variables: impl IntoIterator<Item = usize>) -> String {
+    variables.into_iter().map(|v| (v + 1).to_string()).collect::<Vec<_>>().join(" ")
+}
+
+pub fn model_description(spec: &'static Spec) -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    write(&mut w, spec).expect("writing to memory cannot fail");
+    let mut xml = String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8");
+    xml.push('\n');
+    xml
+}
+
+fn write(w: &mut Writer<Vec<u8>>, spec: &'static Spec) -> std::io::Result<()> {
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let generation_tool = format!("ridefmu {}", env!("CARGO_PKG_VERSION"));
+    let description = format!("{} ({})", spec.def.description, spec.def.source);
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", spec.def.name),
+            ("guid", spec.guid.as_str()),
+            ("description", description.as_str()),
+            ("generationTool", generation_tool.as_str()),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            let c = &CAPABILITIES;
+            let max_order = c.max_output_derivative_order.to_string();
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", spec.def.name),
+                    ("needsExecutionTool", "false"),
+                    ("canHandleVariableCommunicationStepSize", flag(c.can_handle_variable_communication_step_size)),
+                    ("canInterpolateInputs", flag(c.can_interpolate_inputs)),
+                    ("maxOutputDerivativeOrder", max_order.as_str()),
+                    ("canRunAsynchronuously", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", flag(c.can_get_and_set_fmu_state)),
+                    ("canSerializeFMUstate", flag(c.can_serialize_fmu_state)),
+                    ("providesDirectionalDerivative", flag(c.provides_directional_derivative)),
+                ])
+                .write_empty()?;
+            write_units(w, spec)?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", name), ("description", description)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", DEFAULT_START_TIME.to_string().as_str()),
+                    ("stopTime", DEFAULT_STOP_TIME.to_string().as_str()),
+                    ("stepSize", DEFAULT_STEP_SIZE.to_string().as_str()),
+                ])
+                .write_empty()?;
+            write_variables(w, spec)?;
+            write_structure(w, spec)
+        })?;
+    Ok(())
+}
+
+fn write_units(w: &mut Writer<Vec<u8>>, spec: &Spec) -> std::io::Result<()> {
+    let units: BTreeSet<_> = spec.variables.iter().map(|v| v.unit).collect();
+    w.create_element("UnitDefinitions").write_inner_content(|w| {
+        for unit in units {
+            let b = unit.base();
+            let exponents: Vec<(&str, String)> = [("kg", b.kg), ("m", b.m), ("s", b.s), ("rad", b.rad)]
+                .into_iter()
+                .filter(|&(_, e)| e != 0)
+                .map(|(name, e)| (name, e.to_string()))
+                .collect();
+            w.create_element("Unit").with_attribute(("name", unit.name())).write_inner_content(|w| {
+                w.create_element("BaseUnit")
+                    .with_attributes(exponents.iter().map(|(n, e)| (*n, e.as_str())))
+                    .write_empty()?;
+                Ok(())
+            })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_variables(w: &mut Writer<Vec<u8>>, spec: &Spec) -> std::io::Result<()> {
+    w.create_element("ModelVariables").write_inner_content(|w| {
+        for (vr, v) in spec.variables.iter().enumerate() {
+            let vr = vr.to_string();
+            let mut attributes = vec![
+                ("name", v.name.as_str()),
+                ("valueReference", vr.as_str()),
+                ("description", v.description.as_str()),
+                ("causality", causality(v.causality)),
+                ("variability", variability(v.variability)),
+            ];
+            if let Some(i) = v.initial {
+                attributes.push(("initial", initial(i)));
+            }
+            let start = v.start.map(|s| s.to_string());
+            let min = v.min.map(|m| m.to_string());
+            w.create_element("ScalarVariable").with_attributes(attributes).write_inner_content(|w| {
+                let mut real = vec![("unit", v.unit.name())];
+                real.extend(start.as_deref().map(|s| ("start", s)));
+                real.extend(min.as_deref().map(|m| ("min", m)));
+                w.create_element("Real").with_attributes(real).write_empty()?;
+                Ok(())
+            })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_structure(w: &mut Writer<Vec<u8>>, spec: &'static Spec) -> std::io::Result<()> {
+    let outputs = output_dependencies(spec);
+    let output_variables = spec.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output);
+    w.create_element("ModelStructure").write_inner_content(|w| {
+        w.create_element("Outputs").write_inner_content(|w| {
+            for ((index, _), deps) in output_variables.zip(&outputs) {
+                let list = indices(deps.iter().map(|&(v, _)| v));
+                let kinds = deps.iter().map(|(_, k)| k.name()).collect::<Vec<_>>().join(" ");
+                let index = (index + 1).to_string();
+                let mut attributes = vec![("index", index.as_str()), ("dependencies", list.as_str())];
+                if !deps.is_empty() {
+                    attributes.push(("dependenciesKind", kinds.as_str()));
+                }
+                w.create_element("Unknown").with_attributes(attributes).write_empty()?;
+            }
+            Ok(())
+        })?;
+        w.create_element("InitialUnknowns").write_inner_content(|w| {
+            for (variable, deps) in initial_dependencies(spec) {
+                let index = (variable + 1).to_string();
+                let list = indices(deps);
+                w.create_element("Unknown")
+                    .with_attributes([("index", index.as_str()), ("dependencies", list.as_str())])
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+        Ok(())
+    })?;
+    Ok(())
+}

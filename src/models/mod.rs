@@ -1,0 +1,21 @@
+//! The shipped ride models, one short data file each.
+
+mod bicycle_car;
+mod half_car;
+mod quarter_car_1dof;
+mod quarter_car_2dof;
+
+use crate::model::ModelDef;
+
+/// Every shipped model, in the order the thesis introduces them.
+pub const ALL: [&ModelDef; 4] = [
+    &quarter_car_1dof::MODEL,
+    &quarter_car_2dof::MODEL,
+    &bicycle_car::MODEL,
+    &half_car::MODEL,
+];
+
+/// The model of that name, if it is one of ours.
+pub fn find(name: &str) -> Option<&'static ModelDef> {
+    ALL.into_iter().find(|m| m.name == name)
+}

@@ -1,0 +1,63 @@
+//! Packaging: one `.fmu` archive per model, with its modelDescription, the shared library
+//! under `binaries/linux64/<Model>.so` and the documentation page.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+use crate::documentation::documentation;
+use crate::model_description::model_description;
+use crate::spec::Spec;
+
+/// The FMU shared library that cargo built with the running executable: cargo compiles the
+/// library's `cdylib` into `deps/` together with the `rlib` the executable links, and copies it
+/// beside the executable only when the library is built on its own; the newer one wins.
+pub fn library_beside_executable() -> Result<PathBuf, String> {
+    let exe = std::env::current_exe().map_err(|e| format!("cannot locate the running executable: {e}"))?;
+    let dir = exe.parent().ok_or("the running executable has no folder")?;
+    let file = format!("{}ridefmu{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
+    [dir.join(&file), dir.join("deps").join(&file)]
+        .into_iter()
+        .filter_map(|p| Some((fs::metadata(&p).ok()?.modified().ok()?, p)))
+        .max()
+        .map(|(_, p)| p)
+        .ok_or_else(|| format!("the FMU library {file} is not in {}: build with `cargo build --release`", dir.display()))
+}
+
+/// Writes `<out>/<Model>.fmu` and returns its path. The archive is written beside its final
+/// name and renamed into place, so a failure never leaves a half-written FMU; entries carry a
+/// fixed date so that two builds of the same library give the same archive.
+pub fn package(spec: &'static Spec, library: &Path, out: &Path) -> Result<PathBuf, String> {
+    let name = spec.def.name;
+    let binary = fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let target = out.join(format!("{name}.fmu"));
+    let partial = out.join(format!(".{name}.fmu.partial"));
+    let entries: [(String, Vec<u8>, u32); 3] = [
+        ("modelDescription.xml".into(), model_description(spec).into_bytes(), 0o644),
+        (format!("binaries/linux64/{name}.so"), binary, 0o755),
+        ("documentation/index.html".into(), documentation(spec).into_bytes(), 0o644),
+    ];
+    let write = || -> Result<(), Box<dyn std::error::Error>> {
+        let mut zip = ZipWriter::new(fs::File::create(&partial)?);
+        for (path, bytes, mode) in &entries {
+            let options = SimpleFileOptions::default()
+                .compression_method(CompressionMethod::Deflated)
+                .last_modified_time(DateTime::default())
+                .unix_permissions(*mode);
+            zip.start_file(path.as_str(), options)?;
+            zip.write_all(bytes)?;
+        }
+        zip.finish()?;
+        fs::rename(&partial, &target)?;
+        Ok(())
+    };
+    write().map_err(|e| {
+        let _ = fs::remove_file(&partial);
+        format!("cannot write {}: {e}", target.display())
+    })?;
+    Ok(target)
+}

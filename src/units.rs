@@ -1,0 +1,74 @@
+//! The SI units the FMUs declare, with their base-unit exponents for `UnitDefinitions`.
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Unit {
+    M,
+    MPerS,
+    MPerS2,
+    Rad,
+    RadPerS,
+    RadPerS2,
+    N,
+    Kg,
+    KgM2,
+    NPerM,
+    NSPerM,
+    NMPerRad,
+    PerS,
+    S,
+    /// Dimensionless.
+    One,
+}
+
+/// Exponents of the SI base units (kg, m, s, rad) of a unit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BaseUnits {
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub rad: i32,
+}
+
+impl Unit {
+    /// The unit's name as FMI writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Unit::M => "m",
+            Unit::MPerS => "m/s",
+            Unit::MPerS2 => "m/s2",
+            Unit::Rad => "rad",
+            Unit::RadPerS => "rad/s",
+            Unit::RadPerS2 => "rad/s2",
+            Unit::N => "N",
+            Unit::Kg => "kg",
+            Unit::KgM2 => "kg.m2",
+            Unit::NPerM => "N/m",
+            Unit::NSPerM => "N.s/m",
+            Unit::NMPerRad => "N.m/rad",
+            Unit::PerS => "1/s",
+            Unit::S => "s",
+            Unit::One => "1",
+        }
+    }
+
+    pub fn base(self) -> BaseUnits {
+        let (kg, m, s, rad) = match self {
+            Unit::M => (0, 1, 0, 0),
+            Unit::MPerS => (0, 1, -1, 0),
+            Unit::MPerS2 => (0, 1, -2, 0),
+            Unit::Rad => (0, 0, 0, 1),
+            Unit::RadPerS => (0, 0, -1, 1),
+            Unit::RadPerS2 => (0, 0, -2, 1),
+            Unit::N => (1, 1, -2, 0),
+            Unit::Kg => (1, 0, 0, 0),
+            Unit::KgM2 => (1, 2, 0, 0),
+            Unit::NPerM => (1, 0, -2, 0),
+            Unit::NSPerM => (1, 0, -1, 0),
+            Unit::NMPerRad => (1, 2, -2, -1),
+            Unit::PerS => (0, 0, -1, 0),
+            Unit::S => (0, 0, 1, 0),
+            Unit::One => (0, 0, 0, 0),
+        };
+        BaseUnits { kg, m, s, rad }
+    }
+}
