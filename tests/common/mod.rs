@@ -1,0 +1,203 @@
+//! Shared test support: FMUs packaged by the real `ridefmu` executable, raw access to their
+//! binaries through the fmi-sys bindings, and capture of what the FMUs log.
+
+#![allow(dead_code)]
+
+use std::ffi::{CStr, CString};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::{Mutex, OnceLock};
+
+use fmi_sys::fmi2 as sys;
+
+pub const MODELS: [&str; 4] = ["QuarterCar1DOF", "QuarterCar2DOF", "BicycleCar", "HalfCar"];
+
+/// The folder with every model packaged, made once per test binary by `ridefmu package`.
+pub fn fmu_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fmus-{}", std::process::id()));
+        let output = Command::new(env!("CARGO_BIN_EXE_ridefmu"))
+            .arg("package")
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .expect("ridefmu runs");
+        assert!(output.status.success(), "ridefmu package failed: {}", String::from_utf8_lossy(&output.stderr));
+        dir
+    })
+}
+
+pub fn fmu(model: &str) -> PathBuf {
+    fmu_dir().join(format!("{model}.fmu"))
+}
+
+/// Reads one entry of a packaged FMU.
+pub fn fmu_entry(model: &str, entry: &str) -> Vec<u8> {
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(fmu(model)).unwrap()).unwrap();
+    let mut file = archive.by_name(entry).unwrap_or_else(|_| panic!("{model}.fmu has no {entry}"));
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut file, &mut bytes).unwrap();
+    bytes
+}
+
+/// The shared library of a packaged FMU, extracted once.
+pub fn binary(model: &str) -> PathBuf {
+    static LOCK: Mutex<()> = Mutex::new(());
+    let _guard = LOCK.lock().unwrap();
+    let path = fmu_dir().join(model).join(format!("{model}.so"));
+    if !path.exists() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, fmu_entry(model, &format!("binaries/linux64/{model}.so"))).unwrap();
+    }
+    path
+}
+
+/// The GUID written in a packaged FMU's modelDescription.xml.
+pub fn guid(model: &str) -> String {
+    let xml = String::from_utf8(fmu_entry(model, "modelDescription.xml")).unwrap();
+    let start = xml.find("guid=\"").unwrap() + 6;
+    xml[start..start + xml[start..].find('"').unwrap()].to_string()
+}
+
+/// Everything the FMUs logged through the fmi-sys logger: (instance name, message).
+static LOG: Mutex<Vec<(String, String)>> = Mutex::new(Vec::new());
+
+struct Capture;
+
+impl log::Log for Capture {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        // fmi-sys forwards FMU messages with module path "logger" and the instance as target.
+        if record.module_path() == Some("logger") {
+            LOG.lock().unwrap().push((record.target().to_string(), record.args().to_string()));
+        }
+    }
+    fn flush(&self) {}
+}
+
+pub fn capture_logs() {
+    static ONCE: OnceLock<()> = OnceLock::new();
+    ONCE.get_or_init(|| {
+        log::set_logger(&Capture).unwrap();
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+}
+
+/// Messages logged so far by the instance of that name.
+pub fn messages(instance: &str) -> Vec<String> {
+    LOG.lock().unwrap().iter().filter(|(i, _)| i == instance).map(|(_, m)| m.clone()).collect()
+}
+
+/// The last message the instance logged.
+pub fn last_message(instance: &str) -> String {
+    messages(instance).pop().unwrap_or_else(|| panic!("{instance} logged nothing"))
+}
+
+/// Direct access to an FMU's C API, arguments unchecked, for exercising error paths.
+pub struct Raw {
+    pub lib: sys::Fmi2Binding,
+    pub c: sys::fmi2Component,
+    pub name: String,
+    pub model: &'static str,
+    _callbacks: Box<sys::fmi2CallbackFunctions>,
+}
+
+pub fn callbacks() -> Box<sys::fmi2CallbackFunctions> {
+    Box::new(sys::fmi2CallbackFunctions {
+        logger: Some(sys::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    })
+}
+
+impl Raw {
+    /// Instantiates a Co-Simulation instance of `model` named `name`.
+    pub fn new(model: &'static str, name: &str) -> Raw {
+        capture_logs();
+        let lib = unsafe { sys::Fmi2Binding::new(binary(model)) }.expect("the FMU binary loads");
+        let callbacks = callbacks();
+        let cname = CString::new(name).unwrap();
+        let cguid = CString::new(guid(model)).unwrap();
+        let c = unsafe {
+            lib.fmi2Instantiate(
+                cname.as_ptr(),
+                sys::fmi2Type_fmi2CoSimulation,
+                cguid.as_ptr(),
+                std::ptr::null(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "instantiation of {model} failed: {:?}", messages(name));
+        Raw { lib, c, name: name.into(), model, _callbacks: callbacks }
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        let spec = ridefmu::spec::Spec::find(self.model).unwrap();
+        spec.variable(name).unwrap_or_else(|| panic!("{} has no variable {name}", self.model)) as u32
+    }
+
+    pub fn setup(&self, stop: Option<f64>) {
+        let s = unsafe { self.lib.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, stop.is_some() as i32, stop.unwrap_or(0.0)) };
+        assert_eq!(s, sys::fmi2Status_fmi2OK);
+    }
+
+    pub fn enter_init(&self) {
+        assert_eq!(unsafe { self.lib.fmi2EnterInitializationMode(self.c) }, sys::fmi2Status_fmi2OK);
+    }
+
+    pub fn exit_init(&self) {
+        assert_eq!(unsafe { self.lib.fmi2ExitInitializationMode(self.c) }, sys::fmi2Status_fmi2OK);
+    }
+
+    /// Setup, enter and exit initialization with no stop time.
+    pub fn initialize(&self) {
+        self.setup(None);
+        self.enter_init();
+        self.exit_init();
+    }
+
+    pub fn set(&self, names: &[&str], values: &[f64]) -> sys::fmi2Status {
+        let vrs: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
+        unsafe { self.lib.fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+    }
+
+    pub fn get(&self, names: &[&str]) -> Vec<f64> {
+        let vrs: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
+        let mut values = vec![f64::NAN; vrs.len()];
+        let s = unsafe { self.lib.fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+        assert_eq!(s, sys::fmi2Status_fmi2OK, "fmi2GetReal failed: {:?}", messages(&self.name));
+        values
+    }
+
+    /// Every output variable's value.
+    pub fn outputs(&self) -> Vec<f64> {
+        let spec = ridefmu::spec::Spec::find(self.model).unwrap();
+        let names: Vec<&str> = spec.outputs.iter().map(|o| o.name.as_str()).collect();
+        self.get(&names)
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> sys::fmi2Status {
+        unsafe { self.lib.fmi2DoStep(self.c, t, h, 1) }
+    }
+
+    pub fn version(&self) -> String {
+        unsafe { CStr::from_ptr(self.lib.fmi2GetVersion()) }.to_string_lossy().into_owned()
+    }
+}
+
+impl Drop for Raw {
+    fn drop(&mut self) {
+        unsafe { self.lib.fmi2FreeInstance(self.c) };
+    }
+}
+
+pub const OK: sys::fmi2Status = sys::fmi2Status_fmi2OK;
+pub const ERROR: sys::fmi2Status = sys::fmi2Status_fmi2Error;
+pub const DISCARD: sys::fmi2Status = sys::fmi2Status_fmi2Discard;

@@ -1,0 +1,185 @@
+//! The matrix-exponential discretization against references computed independently here: a
+//! Taylor series for short steps, Richardson-checked RK4 on the augmented system for long ones,
+//! and the closed-form free vibration of the one-degree-of-freedom quarter car.
+
+use nalgebra::DMatrix;
+use ridefmu::engine::Discrete;
+use ridefmu::simulator::Simulator;
+use ridefmu::spec::Spec;
+use ridefmu::system::StateSpace;
+
+/// A small deterministic generator (tests must be repeatable).
+struct Lcg(u64);
+
+impl Lcg {
+    fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in `[lo, hi)`.
+    fn between(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+}
+
+/// Defaults scaled by random factors in [0.5, 2), physical dampers and Rayleigh damping on.
+fn random_parameters(spec: &Spec, rng: &mut Lcg) -> Vec<f64> {
+    spec.parameters
+        .iter()
+        .map(|p| {
+            let base = if p.name.ends_with(".damping") {
+                500.0
+            } else if p.name == "rayleigh.alpha" {
+                0.5
+            } else if p.name == "antiroll.stiffness" {
+                8000.0
+            } else {
+                p.default
+            };
+            base * rng.between(0.5, 2.0)
+        })
+        .collect()
+}
+
+/// The augmented matrix `[[A, B], [0, 0]]` whose exponential holds `Φ` and `Γ`.
+fn augmented(ss: &StateSpace) -> DMatrix<f64> {
+    let (n, m) = (ss.a.nrows(), ss.b.ncols());
+    let mut g = DMatrix::zeros(n + m, n + m);
+    g.view_mut((0, 0), (n, n)).copy_from(&ss.a);
+    g.view_mut((0, n), (n, m)).copy_from(&ss.b);
+    g
+}
+
+fn split(e: &DMatrix<f64>, n: usize) -> (DMatrix<f64>, DMatrix<f64>) {
+    (e.view((0, 0), (n, n)).into_owned(), e.view((0, n), (n, e.ncols() - n)).into_owned())
+}
+
+fn taylor(g: &DMatrix<f64>, h: f64, terms: usize) -> DMatrix<f64> {
+    let mut sum = DMatrix::identity(g.nrows(), g.ncols());
+    let mut term = sum.clone();
+    for k in 1..terms {
+        term = &term * g * (h / k as f64);
+        sum += &term;
+    }
+    sum
+}
+
+fn rk4(g: &DMatrix<f64>, h: f64, substeps: usize) -> DMatrix<f64> {
+    let dt = h / substeps as f64;
+    let mut e = DMatrix::identity(g.nrows(), g.ncols());
+    for _ in 0..substeps {
+        let k1 = g * &e;
+        let k2 = g * (&e + &k1 * (dt / 2.0));
+        let k3 = g * (&e + &k2 * (dt / 2.0));
+        let k4 = g * (&e + &k3 * dt);
+        e += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+    }
+    e
+}
+
+fn spectral_bound(g: &DMatrix<f64>) -> f64 {
+    // The infinity norm bounds the spectral radius.
+    g.row_iter().map(|r| r.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max)
+}
+
+#[test]
+fn short_steps_match_a_taylor_series() {
+    let mut rng = Lcg(7);
+    for spec in Spec::all() {
+        for _ in 0..5 {
+            let p = random_parameters(spec, &mut rng);
+            let ss = StateSpace::new(spec, &p);
+            let g = augmented(&ss);
+            // Keep ‖G h‖ ≤ 0.5 so that 40 terms leave a remainder far below roundoff.
+            let h = 0.5 / spectral_bound(&g);
+            let (phi, gamma) = split(&taylor(&g, h, 40), ss.a.nrows());
+            let (exp_phi, exp_gamma) = Discrete::zero_order_hold(&ss.a, &ss.b, h).matrices();
+            let tol = 1e-14 * 40.0;
+            assert!((&exp_phi - &phi).amax() <= tol * phi.amax(), "{}: Φ differs", spec.def.name);
+            assert!((&exp_gamma - &gamma).amax() <= tol * gamma.amax(), "{}: Γ differs", spec.def.name);
+        }
+    }
+}
+
+#[test]
+fn long_steps_match_fine_rk4() {
+    let mut rng = Lcg(11);
+    for spec in Spec::all() {
+        let p = random_parameters(spec, &mut rng);
+        let ss = StateSpace::new(spec, &p);
+        let g = augmented(&ss);
+        for h in [0.001, 0.01, 0.1, 1.0] {
+            // RK4 sub-steps with ‖G‖ dt ≤ 0.05: local error ~ (0.05)^5 / 120 per sub-step.
+            let n = ((spectral_bound(&g) * h / 0.05).ceil() as usize).max(8);
+            let coarse = rk4(&g, h, n);
+            let fine = rk4(&g, h, 2 * n);
+            // Richardson: the error of the fine solution is about |fine - coarse| / 15.
+            let estimate = (&fine - &coarse).amax() / 15.0;
+            let scale = fine.amax();
+            let exact = Discrete::zero_order_hold(&ss.a, &ss.b, h);
+            let (phi, gamma) = exact.matrices();
+            let (rk_phi, rk_gamma) = split(&fine, ss.a.nrows());
+            let tol = 4.0 * estimate + 1e-12 * scale;
+            let err = (&phi - &rk_phi).amax().max((&gamma - &rk_gamma).amax());
+            assert!(err <= tol, "{} h={h}: |exp - RK4| = {err:e} > {tol:e}", spec.def.name);
+        }
+    }
+}
+
+#[test]
+fn one_dof_free_vibration_is_the_damped_oscillator() {
+    let spec = Spec::find("QuarterCar1DOF").unwrap();
+    let mut sim = Simulator::new(spec);
+    let (m, k, c) = (271.25, 10000.0, 400.0);
+    let changes = [
+        (spec.parameter("suspension.damping").unwrap(), c),
+        (spec.parameter("rayleigh.beta").unwrap(), 0.0),
+    ];
+    sim.set_parameters(&changes).unwrap();
+    let x0 = 0.01;
+    sim.set_start(0, x0).unwrap();
+    let omega = (k / m as f64).sqrt();
+    let zeta = c / (2.0 * (k * m).sqrt());
+    let omega_d = omega * (1.0 - zeta * zeta).sqrt();
+    let body_z = spec.outputs.iter().position(|o| o.name == "body.z").unwrap();
+    let h = 0.0123;
+    for step in 1..=800 {
+        sim.step(h).unwrap();
+        let t = step as f64 * h;
+        let exact = x0 * (-zeta * omega * t).exp() * ((omega_d * t).cos() + zeta * omega / omega_d * (omega_d * t).sin());
+        // Each step rounds Φ (to ~1 ulp) and its 3-term product (~3 ulp): the error may grow
+        // by 4 ε x0 per step; the closed form itself is good to a few ulp.
+        let tol = 4.0 * f64::EPSILON * x0 * (step as f64 + 4.0);
+        let got = sim.output(body_z);
+        assert!((got - exact).abs() <= tol, "t={t}: {got} vs {exact}, tol {tol:e}");
+    }
+}
+
+#[test]
+fn variable_steps_compose_like_one_step() {
+    // Φ(a + b) = Φ(b) Φ(a): splitting a step anywhere gives the same state to roundoff.
+    let mut rng = Lcg(3);
+    for spec in Spec::all() {
+        let p = random_parameters(spec, &mut rng);
+        let changes: Vec<(usize, f64)> = p.iter().copied().enumerate().collect();
+        let mut whole = Simulator::new(spec);
+        let mut parts = Simulator::new(spec);
+        for sim in [&mut whole, &mut parts] {
+            sim.set_parameters(&changes).unwrap();
+            sim.set_start(0, 0.01).unwrap();
+            for i in 0..spec.inputs.len() {
+                sim.set_input(i, 0.003 * (i as f64 + 1.0)).unwrap();
+            }
+        }
+        whole.step(0.25).unwrap();
+        for h in [0.01, 0.04, 0.003, 0.117, 0.08] {
+            parts.step(h).unwrap();
+        }
+        let scale = whole.state().iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        for (a, b) in whole.state().iter().zip(parts.state()) {
+            assert!((a - b).abs() <= 1e-12 * scale, "{}: {a} vs {b}", spec.def.name);
+        }
+        assert!((whole.time() - parts.time()).abs() < 1e-15);
+    }
+}
