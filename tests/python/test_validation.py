@@ -1,0 +1,22 @@
+"""fmpy's validator finds nothing wrong with any FMU, and fmpy simulates each with its defaults."""
+
+import fmpy
+import pytest
+from fmpy.validation import validate_fmu
+
+import fmus
+from oracle import MODELS
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_validate_fmu_reports_no_problem(model):
+    assert validate_fmu(fmus.path(model)) == []
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_default_experiment_runs_at_rest(model):
+    result = fmpy.simulate_fmu(fmus.path(model))
+    assert result["time"][-1] == pytest.approx(10.0)
+    # From rest with the road at rest nothing moves.
+    for name in result.dtype.names[1:]:
+        assert (result[name] == 0).all(), name
