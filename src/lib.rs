@@ -5,8 +5,11 @@
 //! [`system`] its matrices, [`engine`] the exact discretization, [`simulator`] runs it and
 //! [`fmi2`] exposes it through the FMI 2.0 C API.
 
+pub mod analysis;
 pub mod documentation;
 pub mod engine;
+pub mod loader;
+pub mod lyapunov;
 pub mod fmi2;
 pub mod model;
 pub mod model_description;

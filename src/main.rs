@@ -1,19 +1,34 @@
-//! `ridefmu`: builds the FMUs and runs the thesis' analyses from the command line.
+//! `ridefmu`: builds the FMUs and reproduces and extends the thesis' analyses.
 
-use std::path::PathBuf;
+mod cli;
+
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use ridefmu::model_description::model_description;
 use ridefmu::package::{library_beside_executable, package};
 use ridefmu::simulator::Simulator;
 use ridefmu::spec::Spec;
 
+use cli::{args, harmonic, modes, random, report, ride};
+
 #[derive(Parser)]
-#[command(version, about = "Road-vehicle ride models as exact FMI 2.0 Co-Simulation FMUs")]
+#[command(version, about = "Road-vehicle ride models as exact FMI 2.0 Co-Simulation FMUs, and the thesis' analyses")]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+}
+
+/// Options every analysis takes.
+#[derive(Args)]
+struct Common {
+    /// Set a parameter, with the FMU's name (repeatable): --set rayleigh.beta=0.05
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Print machine-readable JSON on stdout.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Subcommand)]
@@ -32,14 +47,84 @@ enum Command {
         #[arg(long, default_value = "modelDescription")]
         out: PathBuf,
     },
+    /// Undamped natural frequencies, modal damping ratios and mass-normalized mode shapes.
+    Modes {
+        model: String,
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Response to a sinusoidal road from rest, run through the packaged FMU, with the
+    /// analytic steady state of every output.
+    Harmonic {
+        model: String,
+        /// Road wavelength L in m.
+        #[arg(long)]
+        wavelength: f64,
+        /// Vehicle speed: 13.9 (m/s), 13.9m/s or 50km/h.
+        #[arg(long)]
+        speed: String,
+        /// Road amplitude Y in m.
+        #[arg(long, default_value_t = 0.01)]
+        amplitude: f64,
+        /// Simulated time in s.
+        #[arg(long, default_value_t = 10.0)]
+        duration: f64,
+        /// Communication step in s.
+        #[arg(long, default_value_t = 0.001)]
+        step: f64,
+        /// Delay each wheel by its distance behind the front one (BicycleCar: (a1 + a2) / v).
+        #[arg(long)]
+        wheelbase_delay: bool,
+        /// Write the input and the body and wheel responses as an SVG figure.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<PathBuf>,
+        /// The FMU to run (default: fmu/<MODEL>.fmu).
+        #[arg(long)]
+        fmu: Option<PathBuf>,
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Mean squares under white-noise wheel forces (thesis §3.3): modal-diagonal and exact.
+    Random {
+        model: String,
+        /// Force level S0 (two-sided spectral density, N² s/rad) on every wheel.
+        #[arg(long, default_value_t = 1.0)]
+        s0: f64,
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Ride comfort and road holding on an ISO 8608 road.
+    Ride {
+        model: String,
+        /// ISO 8608 road class, A to H.
+        #[arg(long)]
+        road_class: String,
+        /// Vehicle speed: 13.9 (m/s), 13.9m/s or 50km/h.
+        #[arg(long)]
+        speed: String,
+        /// Drive the HalfCar's left and right wheels over the same profile.
+        #[arg(long)]
+        coherent: bool,
+        /// Limit the road spectrum to this temporal frequency in Hz (default: white to infinity).
+        #[arg(long, value_name = "HZ")]
+        max_frequency: Option<f64>,
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Reproduce the thesis' chapter 3 as one page (index.html and report.md) with figures.
+    Report {
+        #[arg(long, default_value = "report")]
+        out: PathBuf,
+        /// Folder with the packaged FMUs that produce the harmonic figures.
+        #[arg(long, default_value = "fmu")]
+        fmu_dir: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let result = match cli.command {
-        None => package_models(&PathBuf::from("fmu"), &[]),
-        Some(Command::Package { out, models }) => package_models(&out, &models),
-        Some(Command::ModelDescriptions { out }) => write_model_descriptions(&out),
+    let result = match Cli::parse().command {
+        None => package_models(Path::new("fmu"), &[]),
+        Some(command) => run(command),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -50,23 +135,69 @@ fn main() -> ExitCode {
     }
 }
 
+fn run(command: Command) -> Result<(), String> {
+    match command {
+        Command::Package { out, models } => package_models(&out, &models),
+        Command::ModelDescriptions { out } => write_model_descriptions(&out),
+        Command::Modes { model, common } => {
+            let spec = args::model(&model)?;
+            let parameters = args::parameters(spec, &args::assignments(spec, &common.set)?, false)?;
+            modes::run(spec, &parameters, common.json)
+        }
+        Command::Harmonic { model, wavelength, speed, amplitude, duration, step, wheelbase_delay, plot, fmu, common } => {
+            let spec = args::model(&model)?;
+            let assignments = args::assignments(spec, &common.set)?;
+            let excitation = harmonic::Excitation {
+                wavelength: args::positive("--wavelength", wavelength)?,
+                speed: args::speed(&speed)?,
+                amplitude: args::positive("--amplitude", amplitude)?,
+                duration: args::positive("--duration", duration)?,
+                step: args::positive("--step", step)?,
+                wheelbase_delay,
+            };
+            let fmu = fmu.unwrap_or_else(|| Path::new("fmu").join(format!("{}.fmu", spec.def.name)));
+            if !fmu.is_file() {
+                return Err(format!("{} is missing: build the FMUs with `cargo run --release`", fmu.display()));
+            }
+            let response = harmonic::simulate(spec, &fmu, &assignments, &excitation)?;
+            if let Some(path) = plot {
+                let title = format!("{}: L = {} m, v = {:.1} km/h, Y = {} m", spec.def.name, excitation.wavelength, excitation.speed * 3.6, excitation.amplitude);
+                report::write_atomically(&path, |partial| harmonic::plot(partial, &title, &response))?;
+            }
+            if common.json {
+                println!("{}", serde_json::to_string(&harmonic::to_json(spec, &excitation, &response)).expect("JSON"));
+            } else {
+                harmonic::print(spec, &excitation, &response);
+            }
+            Ok(())
+        }
+        Command::Random { model, s0, common } => {
+            let spec = args::model(&model)?;
+            let parameters = args::parameters(spec, &args::assignments(spec, &common.set)?, false)?;
+            random::run(spec, &parameters, args::positive("--s0", s0)?, common.json)
+        }
+        Command::Ride { model, road_class, speed, coherent, max_frequency, common } => {
+            let spec = args::model(&model)?;
+            let parameters = args::parameters(spec, &args::assignments(spec, &common.set)?, false)?;
+            if let Some(f) = max_frequency {
+                args::positive("--max-frequency", f)?;
+            }
+            let road = ride::Road { class: road_class, speed: args::speed(&speed)?, coherent, max_frequency };
+            ride::run(spec, &parameters, &road, common.json)
+        }
+        Command::Report { out, fmu_dir } => report::build(&out, &fmu_dir),
+    }
+}
+
 /// Looks up models by name; every model when `names` is empty.
 fn models(names: &[String]) -> Result<Vec<&'static Spec>, String> {
     if names.is_empty() {
         return Ok(Spec::all().iter().collect());
     }
-    names
-        .iter()
-        .map(|n| {
-            Spec::find(n).ok_or_else(|| {
-                let known: Vec<&str> = Spec::all().iter().map(|s| s.def.name).collect();
-                format!("unknown model {n:?} (known: {})", known.join(", "))
-            })
-        })
-        .collect()
+    names.iter().map(|n| args::model(n)).collect()
 }
 
-fn package_models(out: &PathBuf, names: &[String]) -> Result<(), String> {
+fn package_models(out: &Path, names: &[String]) -> Result<(), String> {
     let specs = models(names)?;
     let library = library_beside_executable()?;
     println!("{:<16} {:<28} {:>9}  natural frequencies (rad/s)", "model", "file", "size");
@@ -80,7 +211,7 @@ fn package_models(out: &PathBuf, names: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-fn write_model_descriptions(out: &PathBuf) -> Result<(), String> {
+fn write_model_descriptions(out: &Path) -> Result<(), String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     for spec in Spec::all() {
         let path = out.join(format!("{}.xml", spec.def.name));

@@ -150,6 +150,20 @@ pub struct Element {
     pub stiffness: f64,
 }
 
+/// A road input: the elevation and vertical velocity of the road under one wheel.
+#[derive(Clone, Copy, Debug)]
+pub struct Road {
+    /// Name prefix of the inputs ("road", "front.road").
+    pub name: &'static str,
+    /// Where the road acts, in words ("front wheel").
+    pub label: &'static str,
+    /// Roads on the same track see the same profile, each at its own time.
+    pub track: usize,
+    /// Longitudinal position of the contact point ahead of the centre of gravity: a road
+    /// point reaches this wheel `(foremost position - position) / speed` after the foremost.
+    pub position: Coef,
+}
+
 /// A complete ride model.
 #[derive(Debug)]
 pub struct ModelDef {
@@ -161,7 +175,6 @@ pub struct ModelDef {
     pub coordinates: &'static [Coordinate],
     /// Lengths that enter the geometry vectors.
     pub geometry: &'static [ParamDef],
-    /// Road inputs: name prefix ("road", "front.road") and where the road acts, in words.
-    pub roads: &'static [(&'static str, &'static str)],
+    pub roads: &'static [Road],
     pub elements: &'static [Element],
 }

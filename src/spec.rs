@@ -118,6 +118,8 @@ pub struct Spec {
     /// Index of the mass or inertia parameter of each coordinate.
     pub inertia: Vec<usize>,
     pub elements: Vec<ResolvedElement>,
+    /// Longitudinal position of each road contact ahead of the centre of gravity.
+    pub road_positions: Vec<Factor>,
     pub alpha: usize,
     pub beta: usize,
     /// Names and units of the state vector `x = [q, q̇]`.
@@ -154,6 +156,13 @@ impl Spec {
 
     pub fn variable(&self, name: &str) -> Option<usize> {
         self.variables.iter().position(|v| v.name == name)
+    }
+
+    /// How long after the foremost contact each road contact sees the same road point.
+    pub fn road_delays(&self, parameters: &[f64], speed: f64) -> Vec<f64> {
+        let positions: Vec<f64> = self.road_positions.iter().map(|p| p.value(parameters)).collect();
+        let foremost = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        positions.iter().map(|p| (foremost - p) / speed).collect()
     }
 
     pub fn defaults(&self) -> Vec<f64> {
@@ -217,11 +226,15 @@ impl Spec {
             "Rayleigh damping on the stiffness matrix, applied per element: c_eff = c + beta k".into(),
         );
 
-        let index_of = |name: &str| {
-            parameters
-                .iter()
-                .position(|p| p.name == name)
-                .unwrap_or_else(|| panic!("{}: geometry refers to unknown parameter {name}", def.name))
+        let resolve = |c: Coef| match c {
+            Coef::Const(v) => Factor::Const(v),
+            Coef::Scaled(s, name) => Factor::Scaled(
+                s,
+                parameters
+                    .iter()
+                    .position(|p| p.name == name)
+                    .unwrap_or_else(|| panic!("{}: geometry refers to unknown parameter {name}", def.name)),
+            ),
         };
         let elements = def
             .elements
@@ -231,25 +244,16 @@ impl Spec {
                 def: e,
                 stiffness,
                 damping,
-                geometry: e
-                    .geometry
-                    .iter()
-                    .map(|&(i, c)| {
-                        let factor = match c {
-                            Coef::Const(v) => Factor::Const(v),
-                            Coef::Scaled(s, name) => Factor::Scaled(s, index_of(name)),
-                        };
-                        (i, factor)
-                    })
-                    .collect(),
+                geometry: e.geometry.iter().map(|&(i, c)| (i, resolve(c))).collect(),
             })
             .collect();
+        let road_positions = def.roads.iter().map(|r| resolve(r.position)).collect();
 
         let states = coordinate_quantities(def, 0..2);
         let inputs = def
             .roads
             .iter()
-            .flat_map(|(road, _)| [(format!("{road}.z"), Unit::M), (format!("{road}.v"), Unit::MPerS)])
+            .flat_map(|road| [(format!("{}.z", road.name), Unit::M), (format!("{}.v", road.name), Unit::MPerS)])
             .collect();
         let outputs = outputs(def);
         let mut spec = Spec {
@@ -257,6 +261,7 @@ impl Spec {
             parameters,
             inertia,
             elements,
+            road_positions,
             alpha,
             beta,
             states,
@@ -371,11 +376,11 @@ fn variables(spec: &Spec) -> Vec<Variable> {
         });
     }
     for (i, (name, unit)) in spec.inputs.iter().enumerate() {
-        let (road, label) = spec.def.roads[i / 2];
+        let road = &spec.def.roads[i / 2];
         let description = if i % 2 == 0 {
-            format!("Road elevation under the {label}, positive up")
+            format!("Road elevation under the {}, positive up", road.label)
         } else {
-            format!("Vertical velocity of the road under the {label} (time derivative of {road}.z)")
+            format!("Vertical velocity of the road under the {} (time derivative of {}.z)", road.label, road.name)
         };
         vars.push(Variable {
             name: name.clone(),

@@ -2,7 +2,7 @@
 //! front and a rear axle. The body point above the front axle is `z - a1·θ`, above the rear
 //! axle `z + a2·θ`.
 
-use crate::model::{Coef, Coordinate, Element, ElementKind, ModelDef, Motion, ParamDef};
+use crate::model::{Coef, Coordinate, Element, ElementKind, ModelDef, Motion, Road, ParamDef};
 use crate::units::Unit;
 
 pub const MODEL: ModelDef = ModelDef {
@@ -53,7 +53,10 @@ pub const MODEL: ModelDef = ModelDef {
             description: "Distance a2 from the centre of gravity to the rear axle",
         },
     ],
-    roads: &[("front.road", "front wheel"), ("rear.road", "rear wheel")],
+    roads: &[
+        Road { name: "front.road", label: "front wheel", track: 0, position: Coef::Scaled(1.0, "front.distance") },
+        Road { name: "rear.road", label: "rear wheel", track: 0, position: Coef::Scaled(-1.0, "rear.distance") },
+    ],
     elements: &[
         Element {
             name: "front.suspension",

@@ -2,7 +2,7 @@
 //! a right wheel, with an anti-roll bar on the roll angle. The body point above the left wheel
 //! is `z + b1·φ`, above the right wheel `z - b2·φ`.
 
-use crate::model::{Coef, Coordinate, Element, ElementKind, ModelDef, Motion, ParamDef};
+use crate::model::{Coef, Coordinate, Element, ElementKind, ModelDef, Motion, Road, ParamDef};
 use crate::units::Unit;
 
 pub const MODEL: ModelDef = ModelDef {
@@ -53,7 +53,10 @@ pub const MODEL: ModelDef = ModelDef {
             description: "Lateral distance b2 from the centre of gravity to the right wheel",
         },
     ],
-    roads: &[("left.road", "left wheel"), ("right.road", "right wheel")],
+    roads: &[
+        Road { name: "left.road", label: "left wheel", track: 0, position: Coef::Const(0.0) },
+        Road { name: "right.road", label: "right wheel", track: 1, position: Coef::Const(0.0) },
+    ],
     elements: &[
         Element {
             name: "left.suspension",

@@ -1,7 +1,7 @@
 //! Quarter car with one degree of freedom (thesis §2.2.1, eq. 2.4–2.5): the body on a
 //! suspension that rests directly on the road.
 
-use crate::model::{Coef, Coordinate, Element, ElementKind, ModelDef, Motion};
+use crate::model::{Coef, Coordinate, Element, ElementKind, ModelDef, Motion, Road};
 
 pub const MODEL: ModelDef = ModelDef {
     name: "QuarterCar1DOF",
@@ -15,7 +15,7 @@ pub const MODEL: ModelDef = ModelDef {
         inertia_default: 271.25,
     }],
     geometry: &[],
-    roads: &[("road", "car")],
+    roads: &[Road { name: "road", label: "car", track: 0, position: Coef::Const(0.0) }],
     elements: &[Element {
         name: "suspension",
         label: "suspension",

@@ -1,7 +1,7 @@
 //! Quarter car with two degrees of freedom (thesis §2.2.2, eq. 2.6–2.12): body and wheel,
 //! suspension between them, tire between wheel and road.
 
-use crate::model::{Coef, Coordinate, Element, ElementKind, ModelDef, Motion};
+use crate::model::{Coef, Coordinate, Element, ElementKind, ModelDef, Motion, Road};
 
 pub const MODEL: ModelDef = ModelDef {
     name: "QuarterCar2DOF",
@@ -24,7 +24,7 @@ pub const MODEL: ModelDef = ModelDef {
         },
     ],
     geometry: &[],
-    roads: &[("road", "wheel")],
+    roads: &[Road { name: "road", label: "wheel", track: 0, position: Coef::Const(0.0) }],
     elements: &[
         Element {
             name: "suspension",

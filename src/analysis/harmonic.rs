@@ -1,0 +1,40 @@
+//! Steady state under harmonic road input `z_j = Y sin(ω t - ω τ_j)`, `v_j = ż_j`, from the
+//! transfer function `G(iω) = C (iω I - A)⁻¹ B + D`.
+
+use nalgebra::{Complex, DMatrix, DVector};
+
+use crate::system::StateSpace;
+
+/// Amplitude and phase (rad, relative to `Y sin ω t`) of one output.
+#[derive(Clone, Copy, Debug)]
+pub struct SteadyState {
+    pub amplitude: f64,
+    pub phase: f64,
+}
+
+/// Complex amplitudes of every output per unit road amplitude; road `j` lags by `delays[j]` s.
+pub fn response(ss: &StateSpace, omega: f64, delays: &[f64]) -> Result<Vec<Complex<f64>>, String> {
+    let n = ss.a.nrows();
+    let mut u = DVector::<Complex<f64>>::zeros(ss.b.ncols());
+    for (j, tau) in delays.iter().enumerate() {
+        let z = Complex::from_polar(1.0, -omega * tau);
+        u[2 * j] = z;
+        u[2 * j + 1] = z * Complex::new(0.0, omega);
+    }
+    let shifted: DMatrix<Complex<f64>> =
+        DMatrix::from_fn(n, n, |i, j| Complex::new(-ss.a[(i, j)], if i == j { omega } else { 0.0 }));
+    let bu = ss.b.map(|x| Complex::new(x, 0.0)) * &u;
+    let x = shifted
+        .lu()
+        .solve(&bu)
+        .ok_or_else(|| format!("no steady state: {omega} rad/s is a natural frequency of the undamped model"))?;
+    let y = ss.c.map(|v| Complex::new(v, 0.0)) * x + ss.d.map(|v| Complex::new(v, 0.0)) * u;
+    Ok(y.iter().copied().collect())
+}
+
+pub fn steady_state(ss: &StateSpace, omega: f64, amplitude: f64, delays: &[f64]) -> Result<Vec<SteadyState>, String> {
+    Ok(response(ss, omega, delays)?
+        .into_iter()
+        .map(|g| SteadyState { amplitude: g.norm() * amplitude, phase: g.arg() })
+        .collect())
+}

@@ -1,0 +1,9 @@
+//! The thesis' analyses and their extensions, computed from a model's state space: harmonic
+//! steady states, the white-noise response (modal-diagonal and exact), and ride comfort on
+//! ISO 8608 roads.
+
+pub mod harmonic;
+pub mod quadrature;
+pub mod random;
+pub mod ride;
+pub mod weighting;

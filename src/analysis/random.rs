@@ -1,0 +1,63 @@
+//! Response to white-noise forces of level `S0` (two-sided, rad/s) on the wheels, uncorrelated
+//! between wheels — the thesis' §3.3 case. Two answers: the thesis' modal approximation that
+//! keeps only the diagonal of `uᵀ S_F u`, and the exact stationary covariance.
+
+use nalgebra::DMatrix;
+
+use crate::lyapunov;
+use crate::spec::Spec;
+use crate::system::{Mechanics, Modes, StateSpace, element_values};
+
+/// Mean square of one coordinate.
+#[derive(Clone, Debug)]
+pub struct MeanSquare {
+    pub coordinate: String,
+    /// `Σ_r u_ir² (S_f)_rr ω_r / (4 ζ_r)` with `S_f = Ω⁻² uᵀ S_F u Ω⁻²`.
+    pub modal_diagonal: f64,
+    /// `P_ii` of `A P + P Aᵀ + B_F S0 B_Fᵀ = 0`.
+    pub exact: f64,
+}
+
+/// Directions in which the road forces act: the geometry vector of each element that rests on
+/// a road (the tire on its wheel; for the one-DOF car, the suspension on the body).
+pub fn force_directions(spec: &Spec, parameters: &[f64]) -> Vec<nalgebra::DVector<f64>> {
+    spec.elements
+        .iter()
+        .zip(element_values(spec, parameters))
+        .filter(|(e, _)| e.def.road.is_some())
+        .map(|(_, v)| v.geometry)
+        .collect()
+}
+
+pub fn wheel_force_response(spec: &Spec, parameters: &[f64], s0: f64) -> Result<Vec<MeanSquare>, String> {
+    let mech = Mechanics::assemble(spec, parameters);
+    let modes = Modes::new(&mech);
+    let n = spec.dof();
+    let forces = force_directions(spec, parameters);
+    let mut force_density = DMatrix::zeros(n, n);
+    for g in &forces {
+        force_density += g * g.transpose() * s0;
+    }
+    let u = &modes.shapes;
+    let inverse_square = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(n, modes.omega.iter().map(|w| 1.0 / (w * w))));
+    let modal_forces = &inverse_square * u.transpose() * &force_density * u * &inverse_square;
+
+    let ss = StateSpace::new(spec, parameters);
+    let mut bf = DMatrix::zeros(2 * n, forces.len());
+    for (j, g) in forces.iter().enumerate() {
+        for i in 0..n {
+            bf[(n + i, j)] = g[i] / mech.mass[i];
+        }
+    }
+    let p = lyapunov::continuous(&ss.a, &(&bf * bf.transpose() * s0))
+        .ok_or("the system has no stationary response (an undamped or rigid-body mode)")?;
+    Ok((0..n)
+        .map(|i| MeanSquare {
+            coordinate: spec.states[i].0.clone(),
+            modal_diagonal: (0..n)
+                .map(|r| u[(i, r)].powi(2) * modal_forces[(r, r)] * modes.omega[r] / (4.0 * modes.zeta[r]))
+                .sum(),
+            exact: p[(i, i)],
+        })
+        .collect())
+}

@@ -1,0 +1,296 @@
+//! Ride on an ISO 8608 road: a profile of waviness 2, so at constant speed the road velocity
+//! under a wheel is white. Wheels on one track see the same profile, each delayed by its
+//! distance behind the foremost wheel; different tracks are uncorrelated unless coherent.
+//!
+//! Mean squares are integrals of the output spectrum over frequency, computed by adaptive
+//! Gauss–Kronrod quadrature on panels between the natural frequencies and a mapped tail to
+//! infinity, refined until the estimated error is below `RELATIVE_TOLERANCE` of the value.
+
+use std::f64::consts::PI;
+
+use nalgebra::{Complex, DMatrix, DVector};
+
+use super::quadrature::{self, Integral};
+use super::weighting;
+use crate::model::Motion;
+use crate::spec::{Quantity, Spec};
+use crate::system::{Mechanics, Modes, StateSpace, element_values};
+
+/// Standard gravity, m/s².
+pub const GRAVITY: f64 = 9.80665;
+/// ISO 8608 reference spatial frequency, cycles/m.
+pub const N0: f64 = 0.1;
+pub const RELATIVE_TOLERANCE: f64 = 1e-9;
+const MAX_PANELS: usize = 40_000;
+
+/// ISO 8608 road classes A–H: geometric mean of `Gd(n0)`, m³.
+pub const ROAD_CLASSES: [(char, f64); 8] = [
+    ('A', 16e-6),
+    ('B', 64e-6),
+    ('C', 256e-6),
+    ('D', 1024e-6),
+    ('E', 4096e-6),
+    ('F', 16384e-6),
+    ('G', 65536e-6),
+    ('H', 262144e-6),
+];
+
+pub fn road_class(name: &str) -> Result<f64, String> {
+    let mut chars = name.chars();
+    match (chars.next().map(|c| c.to_ascii_uppercase()), chars.next()) {
+        (Some(c), None) => ROAD_CLASSES.iter().find(|(k, _)| *k == c).map(|(_, g)| *g),
+        _ => None,
+    }
+    .ok_or_else(|| format!("unknown road class {name:?}: ISO 8608 classes are A to H"))
+}
+
+/// Intensity `q` of the white road velocity, `E[v(t) v(t+τ)] = q δ(τ)`, at `speed` (m/s):
+/// `q = 2π² n0² Gd(n0) v`.
+pub fn velocity_intensity(gd: f64, speed: f64) -> f64 {
+    2.0 * PI * PI * N0 * N0 * gd * speed
+}
+
+/// A model running over a road.
+pub struct Ride {
+    state_space: StateSpace,
+    intensity: f64,
+    /// Groups of mutually coherent roads with each road's delay; groups are uncorrelated.
+    groups: Vec<Vec<(usize, f64)>>,
+    /// Band limit of the road spectrum, rad/s (`None`: the whole white spectrum).
+    max_omega: Option<f64>,
+    breakpoints: Vec<f64>,
+}
+
+/// The RMS of an output, or why it has none.
+#[derive(Clone, Copy, Debug)]
+pub enum Rms {
+    Finite { rms: f64, relative_error: f64 },
+    /// The output feeds through road velocity directly (a damper on the road): its spectrum
+    /// does not decay and the white road gives it infinite variance.
+    Unbounded,
+}
+
+impl Rms {
+    pub fn value(self) -> Option<f64> {
+        match self {
+            Rms::Finite { rms, .. } => Some(rms),
+            Rms::Unbounded => None,
+        }
+    }
+}
+
+impl Ride {
+    /// `coherent` makes every track carry the same profile.
+    pub fn new(spec: &Spec, parameters: &[f64], gd: f64, speed: f64, coherent: bool, max_frequency: Option<f64>) -> Ride {
+        let delays = spec.road_delays(parameters, speed);
+        let mut groups: Vec<Vec<(usize, f64)>> = Vec::new();
+        let mut tracks: Vec<usize> = Vec::new();
+        for (j, road) in spec.def.roads.iter().enumerate() {
+            let track = if coherent { 0 } else { road.track };
+            match tracks.iter().position(|&t| t == track) {
+                Some(g) => groups[g].push((j, delays[j])),
+                None => {
+                    tracks.push(track);
+                    groups.push(vec![(j, delays[j])]);
+                }
+            }
+        }
+        let modes = Modes::new(&Mechanics::assemble(spec, parameters));
+        let lowest = modes.omega.iter().copied().filter(|w| *w > 0.0).fold(f64::INFINITY, f64::min).min(1.0);
+        let highest = modes.omega.iter().copied().fold(1.0, f64::max);
+        let max_omega = max_frequency.map(|f| 2.0 * PI * f);
+        // Geometric panels from well below the lowest to well above the highest mode, with the
+        // natural frequencies as extra breakpoints.
+        let mut breakpoints = vec![0.0];
+        let mut w = lowest / 64.0;
+        while w < 512.0 * highest {
+            breakpoints.push(w);
+            w *= 2.0_f64.sqrt();
+        }
+        breakpoints.extend(modes.omega.iter().copied().filter(|w| *w > 0.0));
+        if let Some(limit) = max_omega {
+            breakpoints.retain(|w| *w < limit);
+            breakpoints.push(limit);
+        }
+        breakpoints.sort_by(f64::total_cmp);
+        breakpoints.dedup();
+        Ride {
+            state_space: StateSpace::new(spec, parameters),
+            intensity: velocity_intensity(gd, speed),
+            groups,
+            max_omega,
+            breakpoints,
+        }
+    }
+
+    /// Transfer functions from each road's velocity to every output at `omega`:
+    /// `H_j = G_zj / (iω) + G_vj` (elevation is the integral of velocity).
+    fn transfer(&self, omega: f64) -> DMatrix<Complex<f64>> {
+        let ss = &self.state_space;
+        let n = ss.a.nrows();
+        let s = Complex::new(0.0, omega);
+        let shifted = DMatrix::from_fn(n, n, |i, j| if i == j { s } else { Complex::new(0.0, 0.0) } - ss.a[(i, j)]);
+        let b = ss.b.map(|x| Complex::new(x, 0.0));
+        let x = shifted.lu().solve(&b).unwrap_or_else(|| DMatrix::from_element(n, b.ncols(), Complex::new(f64::NAN, 0.0)));
+        let g = ss.c.map(|x| Complex::new(x, 0.0)) * x + ss.d.map(|x| Complex::new(x, 0.0));
+        let roads = g.ncols() / 2;
+        DMatrix::from_fn(g.nrows(), roads, |o, j| g[(o, 2 * j)] / s + g[(o, 2 * j + 1)])
+    }
+
+    /// One-sided power spectral density (per Hz) of output `output` at `f` Hz, optionally
+    /// weighted: `G(f) = 2 q Σ_groups |Σ_j e^{-iωτ_j} H_j(ω)|² |W(f)|²`.
+    pub fn psd(&self, output: usize, f: f64, weighted: bool) -> f64 {
+        let omega = 2.0 * PI * f;
+        2.0 * self.intensity * self.spectrum(output, omega, weighted)
+    }
+
+    /// `Σ_groups |Σ_j e^{-iωτ_j} H_j(ω)|² |W|²` at `omega` rad/s.
+    fn spectrum(&self, output: usize, omega: f64, weighted: bool) -> f64 {
+        let (smooth, cross) = self.spectrum_parts(output, omega, weighted);
+        smooth + cross.iter().map(|&(p, dt)| 2.0 * (p * Complex::from_polar(1.0, -omega.max(1e-9) * dt)).re).sum::<f64>()
+    }
+
+    /// The spectrum split into the terms that do not oscillate in ω (each road with itself
+    /// and with roads of equal delay) and, for each pair of roads with delays differing by
+    /// `Δτ`, the smooth factor `P = H_a conj(H_b) |W|²` of its cross term `2 Re(P e^{-iωΔτ})`.
+    fn spectrum_parts(&self, output: usize, omega: f64, weighted: bool) -> (f64, Vec<(Complex<f64>, f64)>) {
+        let omega = omega.max(1e-9);
+        let h = self.transfer(omega);
+        let w = if weighted { weighting::wk(omega / (2.0 * PI)).norm_sqr() } else { 1.0 };
+        let (mut smooth, mut cross) = (0.0, Vec::new());
+        for group in &self.groups {
+            for (a, &(ja, ta)) in group.iter().enumerate() {
+                smooth += h[(output, ja)].norm_sqr() * w;
+                for &(jb, tb) in &group[a + 1..] {
+                    let p = h[(output, ja)] * h[(output, jb)].conj() * w;
+                    if ta == tb {
+                        smooth += 2.0 * p.re;
+                    } else {
+                        cross.push((p, ta - tb));
+                    }
+                }
+            }
+        }
+        (smooth, cross)
+    }
+
+    /// RMS of an output: `σ² = (q / π) ∫_0^∞ spectrum dω`.
+    ///
+    /// Beyond the last breakpoint `Ω` (512 times the highest natural frequency) the smooth
+    /// part is integrated to infinity through a mapped interval, and each oscillating cross
+    /// term by parts: `∫_Ω^∞ P e^{-iωΔ} dω = P(Ω) e^{-iΩΔ} / (iΔ) + R` with
+    /// `|R| ≤ 2 |P'(Ω)| / Δ²` (second mean value theorem, `|P'|` decreasing that far out),
+    /// which joins the error estimate.
+    pub fn rms(&self, output: usize, weighted: bool) -> Rms {
+        let feeds_through = (0..self.state_space.d.ncols() / 2).any(|j| self.state_space.d[(output, 2 * j + 1)] != 0.0);
+        // Wk's low pass makes a direct velocity feedthrough integrable; a band limit does too.
+        if feeds_through && !weighted && self.max_omega.is_none() {
+            return Rms::Unbounded;
+        }
+        let f = |w: f64| self.spectrum(output, w, weighted);
+        let body: Integral = quadrature::integrate(f, &self.breakpoints, RELATIVE_TOLERANCE, 0.0, MAX_PANELS);
+        let tail = match self.max_omega {
+            Some(_) => Integral { value: 0.0, error: 0.0 },
+            None => {
+                let last = *self.breakpoints.last().expect("breakpoints");
+                let smooth = |w: f64| self.spectrum_parts(output, w, weighted).0;
+                let mut tail = quadrature::integrate_to_infinity(smooth, last, RELATIVE_TOLERANCE, RELATIVE_TOLERANCE * body.value.abs(), MAX_PANELS);
+                let step = 1e-4 * last;
+                let (_, at) = self.spectrum_parts(output, last, weighted);
+                let (_, above) = self.spectrum_parts(output, last + step, weighted);
+                let (_, below) = self.spectrum_parts(output, last - step, weighted);
+                for ((&(p, dt), &(p_above, _)), &(p_below, _)) in at.iter().zip(&above).zip(&below) {
+                    let leading = p * Complex::from_polar(1.0, -last * dt) / Complex::new(0.0, dt);
+                    tail.value += 2.0 * leading.re;
+                    let slope = (p_above - p_below).norm() / (2.0 * step);
+                    tail.error += 2.0 * 2.0 * slope / (dt * dt);
+                }
+                tail
+            }
+        };
+        let variance = self.intensity / PI * (body.value + tail.value);
+        let error = self.intensity / PI * (body.error + tail.error);
+        Rms::Finite { rms: variance.sqrt(), relative_error: 0.5 * error / variance }
+    }
+}
+
+/// Static load of each road-resting element (tire, or the one-DOF car's suspension), N:
+/// from the statics `K q = -M g` on the bounce coordinates (gravity acts at the centres of
+/// gravity, so it has no moment).
+pub fn static_loads(spec: &Spec, parameters: &[f64]) -> Vec<(usize, f64)> {
+    let mech = Mechanics::assemble(spec, parameters);
+    let n = spec.dof();
+    let weight = DVector::from_fn(n, |i, _| match spec.def.coordinates[i].motion {
+        Motion::Bounce => -mech.mass[i] * GRAVITY,
+        Motion::Pitch | Motion::Roll => 0.0,
+    });
+    let q = mech.stiffness.clone().lu().solve(&weight).unwrap_or_else(|| DVector::from_element(n, f64::NAN));
+    spec.elements
+        .iter()
+        .zip(element_values(spec, parameters))
+        .enumerate()
+        .filter(|(_, (e, _))| e.def.road.is_some())
+        .map(|(i, (_, v))| (i, -v.stiffness * v.geometry.dot(&q)))
+        .collect()
+}
+
+/// Probability that a Gaussian dynamic load of RMS `sigma` unloads the wheel by more than its
+/// static load `load`: `P(F < -load) = erfc(load / (σ √2)) / 2`.
+pub fn liftoff_probability(load: f64, sigma: f64) -> f64 {
+    0.5 * libm::erfc(load / (sigma * std::f64::consts::SQRT_2))
+}
+
+/// Index of the output that measures `quantity`.
+pub fn output_of(spec: &Spec, quantity: Quantity) -> Option<usize> {
+    spec.outputs.iter().position(|o| o.quantity == quantity)
+}
+
+/// One ride metric.
+#[derive(Clone, Debug)]
+pub struct Metric {
+    /// Output name, e.g. `body.a`, `front.suspension.deflection`, `rear.tire.force`.
+    pub name: String,
+    pub rms: Rms,
+    /// ISO 2631-1 Wk-weighted RMS, for the body's vertical acceleration.
+    pub rms_wk: Option<Rms>,
+    /// Static wheel load and the probability that the dynamic load exceeds it (lift-off),
+    /// for tire forces.
+    pub static_load: Option<f64>,
+    pub liftoff_probability: Option<f64>,
+}
+
+/// Body accelerations (vertical also Wk-weighted), suspension deflections and dynamic tire
+/// loads with lift-off probabilities.
+pub fn metrics(spec: &Spec, parameters: &[f64], ride: &Ride) -> Vec<Metric> {
+    let loads = static_loads(spec, parameters);
+    let mut metrics = Vec::new();
+    for (o, output) in spec.outputs.iter().enumerate() {
+        let metric = |rms_wk, static_load, liftoff_probability| Metric {
+            name: output.name.clone(),
+            rms: ride.rms(o, false),
+            rms_wk,
+            static_load,
+            liftoff_probability,
+        };
+        match output.quantity {
+            Quantity::Acceleration(i) if spec.def.coordinates[i].body == "body" => {
+                let vertical = spec.def.coordinates[i].motion == Motion::Bounce;
+                metrics.push(metric(vertical.then(|| ride.rms(o, true)), None, None));
+            }
+            Quantity::Deflection(e) if spec.elements[e].def.kind == crate::model::ElementKind::Suspension => {
+                metrics.push(metric(None, None, None));
+            }
+            Quantity::TireForce(e) => {
+                let load = loads.iter().find(|(i, _)| *i == e).map(|(_, l)| *l);
+                let m = metric(None, load, None);
+                let probability = match (load, m.rms) {
+                    (Some(load), Rms::Finite { rms, .. }) => Some(liftoff_probability(load, rms)),
+                    _ => None,
+                };
+                metrics.push(Metric { liftoff_probability: probability, ..m });
+            }
+            _ => {}
+        }
+    }
+    metrics
+}

@@ -1,0 +1,37 @@
+//! `ridefmu modes`: natural frequencies, modal damping and mass-normalized mode shapes.
+
+use ridefmu::spec::Spec;
+use ridefmu::system::{Mechanics, Modes};
+use serde_json::json;
+
+pub fn run(spec: &'static Spec, parameters: &[f64], as_json: bool) -> Result<(), String> {
+    let modes = Modes::new(&Mechanics::assemble(spec, parameters));
+    let n = spec.dof();
+    let coordinates: Vec<&str> = spec.states[..n].iter().map(|s| s.0.as_str()).collect();
+    let shapes: Vec<Vec<f64>> = (0..n).map(|k| modes.shapes.column(k).iter().copied().collect()).collect();
+    if as_json {
+        let out = json!({
+            "model": spec.def.name,
+            "omega": modes.omega,
+            "zeta": modes.zeta,
+            "shapes": shapes,
+            "coordinates": coordinates,
+        });
+        println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
+        return Ok(());
+    }
+    println!("{}: undamped modes (shapes mass-normalized, u^T M u = I)", spec.def.name);
+    print!("{:>4} {:>12} {:>10} {:>8}", "mode", "omega rad/s", "f Hz", "zeta");
+    for c in &coordinates {
+        print!(" {c:>14}");
+    }
+    println!();
+    for k in 0..n {
+        print!("{:>4} {:>12.4} {:>10.4} {:>8.4}", k + 1, modes.omega[k], modes.omega[k] / std::f64::consts::TAU, modes.zeta[k]);
+        for x in &shapes[k] {
+            print!(" {x:>14.6}");
+        }
+        println!();
+    }
+    Ok(())
+}

@@ -1,0 +1,125 @@
+//! SVG figures: time histories in stacked panels, and transmissibility on log axes.
+
+use std::path::Path;
+
+use plotters::coord::combinators::IntoLogRange;
+use plotters::prelude::*;
+
+pub struct Series {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+}
+
+pub struct Panel {
+    pub y_label: String,
+    pub series: Vec<Series>,
+}
+
+const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(23, 190, 207),
+];
+
+fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (-1.0, 1.0);
+    }
+    let pad = if hi > lo { 0.05 * (hi - lo) } else { lo.abs().max(1e-12) };
+    (lo - pad, hi + pad)
+}
+
+fn failed(path: &Path, e: impl std::fmt::Display) -> String {
+    format!("cannot draw {}: {e}", path.display())
+}
+
+/// Panels stacked vertically over a common time axis.
+pub fn time_histories(path: &Path, title: &str, panels: &[Panel]) -> Result<(), String> {
+    let root = SVGBackend::new(path, (900, 260 * panels.len() as u32 + 40)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| failed(path, e))?;
+    let root = root.titled(title, ("sans-serif", 20)).map_err(|e| failed(path, e))?;
+    let (t0, t1) = range(panels.iter().flat_map(|p| p.series.iter().flat_map(|s| s.points.iter().map(|q| q.0))));
+    for (area, panel) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
+        let (y0, y1) = range(panel.series.iter().flat_map(|s| s.points.iter().map(|q| q.1)));
+        let mut chart = ChartBuilder::on(area)
+            .margin(12)
+            .x_label_area_size(32)
+            .y_label_area_size(80)
+            .build_cartesian_2d(t0.max(0.0)..t1, y0..y1)
+            .map_err(|e| failed(path, e))?;
+        chart
+            .configure_mesh()
+            .x_desc("time (s)")
+            .y_desc(panel.y_label.as_str())
+            .y_label_formatter(&|v| format!("{v:.3e}"))
+            .draw()
+            .map_err(|e| failed(path, e))?;
+        for (k, s) in panel.series.iter().enumerate() {
+            let color = COLORS[k % COLORS.len()];
+            chart
+                .draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(1)))
+                .map_err(|e| failed(path, e))?
+                .label(s.label.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| failed(path, e))?;
+    }
+    root.present().map_err(|e| failed(path, e))
+}
+
+/// `|G|` over frequency on log–log axes, with vertical markers at given frequencies.
+pub fn transmissibility(path: &Path, title: &str, x_label: &str, series: &[Series], markers: &[(f64, String)]) -> Result<(), String> {
+    let root = SVGBackend::new(path, (900, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| failed(path, e))?;
+    let (x0, x1) = range(series.iter().flat_map(|s| s.points.iter().map(|q| q.0)));
+    let positive = series.iter().flat_map(|s| s.points.iter().map(|q| q.1)).filter(|v| *v > 0.0);
+    let (lo, hi) = positive.fold((f64::INFINITY, 0.0_f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let (y0, y1) = (lo.max(hi * 1e-6) / 2.0, hi * 2.0);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(70)
+        .build_cartesian_2d((x0.max(1e-3)..x1).log_scale(), (y0..y1).log_scale())
+        .map_err(|e| failed(path, e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc("|G(iω)|")
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()
+        .map_err(|e| failed(path, e))?;
+    for (k, s) in series.iter().enumerate() {
+        let color = COLORS[k % COLORS.len()];
+        chart
+            .draw_series(LineSeries::new(s.points.iter().copied().filter(|p| p.1 > 0.0), color.stroke_width(2)))
+            .map_err(|e| failed(path, e))?
+            .label(s.label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+    }
+    for (x, label) in markers {
+        let style = BLACK.mix(0.6).stroke_width(1);
+        chart.draw_series(LineSeries::new([(*x, y0), (*x, y1)], style)).map_err(|e| failed(path, e))?;
+        chart
+            .draw_series([Text::new(label.clone(), (*x, y1 / 1.5), ("sans-serif", 13))])
+            .map_err(|e| failed(path, e))?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::LowerLeft)
+        .draw()
+        .map_err(|e| failed(path, e))?;
+    root.present().map_err(|e| failed(path, e))
+}

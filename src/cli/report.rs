@@ -1,0 +1,421 @@
+//! `ridefmu report`: the thesis' chapter 3 on one page — natural frequencies and harmonic
+//! responses from the packaged FMUs, the §3.3 mean squares (modal-diagonal and exact),
+//! transmissibilities, and ride on ISO 8608 roads. Everything is built in a temporary folder
+//! that replaces the output folder only when complete.
+
+use std::f64::consts::PI;
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+use ridefmu::analysis::harmonic::response;
+use ridefmu::analysis::random::wheel_force_response;
+use ridefmu::analysis::ride::{self, Rms};
+use ridefmu::analysis::weighting::comfort;
+use ridefmu::loader::{Fmu, Instance};
+use ridefmu::spec::Spec;
+use ridefmu::system::StateSpace;
+
+use super::args;
+use super::harmonic::{self, Excitation};
+use super::plot::{self, Series};
+
+const SPEED: f64 = 50.0 / 3.6;
+const AMPLITUDE: f64 = 0.01;
+/// ISO 8608's upper spatial frequency, cycles/m.
+const ISO_8608_MAX_SPATIAL_FREQUENCY: f64 = 2.83;
+
+/// A thesis case: model, description, parameter overrides.
+struct Case {
+    model: &'static str,
+    label: &'static str,
+    overrides: &'static [(&'static str, f64)],
+}
+
+const QUARTER: Case = Case { model: "QuarterCar2DOF", label: "defaults", overrides: &[] };
+const BICYCLE_8000: Case = Case { model: "BicycleCar", label: "k2 = 8000 N/m", overrides: &[("rear.suspension.stiffness", 8000.0)] };
+const BICYCLE_10000: Case = Case { model: "BicycleCar", label: "k2 = 10000 N/m", overrides: &[] };
+const HALF_0: Case = Case { model: "HalfCar", label: "k_R = 0", overrides: &[] };
+const HALF_10000: Case = Case { model: "HalfCar", label: "k_R = 10000 N.m/rad", overrides: &[("antiroll.stiffness", 10000.0)] };
+
+/// Thesis §3.2 natural frequencies (rad/s), with k_R = 10000 N.m/rad (its misprint 3 fixed).
+const THESIS_FREQUENCIES: [(&Case, &[f64]); 5] = [
+    (&QUARTER, &[5.877, 63.264]),
+    (&BICYCLE_8000, &[5.376, 5.829, 62.861, 63.264]),
+    (&BICYCLE_10000, &[5.825, 5.976, 63.264, 63.265]),
+    (&HALF_0, &[3.465, 5.879, 63.252, 63.264]),
+    (&HALF_10000, &[4.917, 5.881, 63.252, 63.264]),
+];
+
+/// Thesis §3.3 mean squares as coefficients of S0/β (body, pitch/roll, wheel 1, wheel 2), with
+/// its misprint 5 (swapped quarter-car labels) fixed.
+const THESIS_MEAN_SQUARES: [(&Case, &[f64]); 5] = [
+    (&QUARTER, &[2.26125e-11, 1.95756e-11]),
+    (&BICYCLE_8000, &[1.11877e-11, 5.53626e-12, 1.95762e-11, 2.00560e-11]),
+    (&BICYCLE_10000, &[1.13129e-11, 5.49204e-12, 1.95763e-11, 1.95742e-11]),
+    (&HALF_0, &[1.13195e-11, 2.12666e-11, 1.95900e-11, 1.95890e-11]),
+    (&HALF_10000, &[1.12579e-11, 5.30603e-12, 1.95551e-11, 1.95577e-11]),
+];
+
+/// The harmonic cases the thesis plots (figures 3.1–3.27).
+const HARMONIC_CASES: [(&Case, f64, &str); 11] = [
+    (&QUARTER, 6.0, "3.1"),
+    (&QUARTER, 18.0, "3.2"),
+    (&QUARTER, 14.85, "3.3"),
+    (&BICYCLE_8000, 6.0, "3.4–3.6"),
+    (&BICYCLE_10000, 6.0, "3.7–3.9"),
+    (&BICYCLE_8000, 15.0, "3.10–3.12"),
+    (&BICYCLE_10000, 15.0, "3.13–3.15"),
+    (&HALF_0, 6.0, "3.16–3.18"),
+    (&HALF_10000, 6.0, "3.19–3.21"),
+    (&HALF_0, 15.0, "3.22–3.24"),
+    (&HALF_10000, 15.0, "3.25–3.27"),
+];
+
+struct Table {
+    caption: String,
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    fn html(&self) -> String {
+        let mut s = format!("<table>\n<caption>{}</caption>\n<tr>", escape(&self.caption));
+        for h in &self.header {
+            let _ = write!(s, "<th>{}</th>", escape(h));
+        }
+        s += "</tr>\n";
+        for row in &self.rows {
+            s += "<tr>";
+            for cell in row {
+                let _ = write!(s, "<td>{}</td>", escape(cell));
+            }
+            s += "</tr>\n";
+        }
+        s + "</table>\n"
+    }
+
+    fn markdown(&self) -> String {
+        let mut s = format!("*{}*\n\n| {} |\n|{}\n", self.caption, self.header.join(" | "), "---|".repeat(self.header.len()));
+        for row in &self.rows {
+            let _ = writeln!(s, "| {} |", row.join(" | "));
+        }
+        s + "\n"
+    }
+}
+
+struct Section {
+    title: String,
+    text: String,
+    tables: Vec<Table>,
+    /// File name under `figures/` and caption.
+    figures: Vec<(String, String)>,
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+fn parameters(case: &Case) -> Result<(&'static Spec, Vec<(String, f64)>, Vec<f64>), String> {
+    let spec = args::model(case.model)?;
+    let assignments: Vec<(String, f64)> = case.overrides.iter().map(|(n, v)| (n.to_string(), *v)).collect();
+    let parameters = args::parameters(spec, &assignments, false)?;
+    Ok((spec, assignments, parameters))
+}
+
+fn fmu_path(fmu_dir: &Path, model: &str) -> Result<PathBuf, String> {
+    let path = fmu_dir.join(format!("{model}.fmu"));
+    if path.is_file() { Ok(path) } else { Err(format!("{} is missing: build the FMUs with `cargo run --release`", path.display())) }
+}
+
+/// `modal.omega[k]` as the packaged FMU reports it.
+fn fmu_frequencies(fmu_dir: &Path, case: &Case) -> Result<Vec<f64>, String> {
+    let (spec, assignments, _) = parameters(case)?;
+    let fmu = Fmu::open(&fmu_path(fmu_dir, case.model)?)?;
+    let instance = Instance::new(&fmu, "report")?;
+    instance.setup(0.0, None)?;
+    for (name, value) in &assignments {
+        instance.set_real(&[fmu.value_reference(name)?], &[*value])?;
+    }
+    instance.enter_initialization_mode()?;
+    instance.exit_initialization_mode()?;
+    let vrs = (1..=spec.dof()).map(|k| fmu.value_reference(&format!("modal.omega[{k}]"))).collect::<Result<Vec<_>, _>>()?;
+    let mut omega = vec![0.0; vrs.len()];
+    instance.get_real(&vrs, &mut omega)?;
+    Ok(omega)
+}
+
+fn frequencies_section(fmu_dir: &Path) -> Result<Section, String> {
+    let mut rows = Vec::new();
+    for (case, thesis) in THESIS_FREQUENCIES {
+        let computed = fmu_frequencies(fmu_dir, case)?;
+        for (k, (t, c)) in thesis.iter().zip(&computed).enumerate() {
+            rows.push(vec![
+                case.model.to_string(),
+                case.label.to_string(),
+                format!("ω{}", k + 1),
+                format!("{t:.3}"),
+                format!("{c:.4}"),
+                format!("{:+.4}", c - t),
+            ]);
+        }
+    }
+    Ok(Section {
+        title: "Natural frequencies (thesis §3.2)".into(),
+        text: "Undamped natural frequencies from det(K − ω² M) = 0, read from each packaged FMU's \
+               modal.omega[k] calculated parameters. The thesis prints three decimals; the half car's second case \
+               is k_R = 10000 N·m/rad (the thesis text says 100000 N/m, its figures and frequencies belong to 10000)."
+            .into(),
+        tables: vec![Table {
+            caption: "Natural frequencies, rad/s".into(),
+            header: ["model", "case", "mode", "thesis", "computed", "difference"].map(String::from).to_vec(),
+            rows,
+        }],
+        figures: Vec::new(),
+    })
+}
+
+fn mean_square_section() -> Result<Section, String> {
+    let mut rows = Vec::new();
+    for (case, thesis) in THESIS_MEAN_SQUARES {
+        let (spec, _, parameters) = parameters(case)?;
+        let beta = parameters[spec.beta];
+        for (r, t) in wheel_force_response(spec, &parameters, 1.0)?.iter().zip(thesis.iter()) {
+            rows.push(vec![
+                case.model.to_string(),
+                case.label.to_string(),
+                r.coordinate.clone(),
+                format!("{t:.5e}"),
+                format!("{:.5e}", r.modal_diagonal * beta),
+                format!("{:.5e}", r.exact * beta),
+                format!("{:+.2}%", 100.0 * (r.modal_diagonal / r.exact - 1.0)),
+            ]);
+        }
+    }
+    Ok(Section {
+        title: "Mean squares under white-noise wheel forces (thesis §3.3)".into(),
+        text: "White-noise forces of level S0 (two-sided, rad/s) on every wheel, uncorrelated, C = βK with β = 0.08 s. \
+               Values are coefficients of S0/β. 'Modal-diagonal' is the thesis' method (off-diagonal terms of uᵀ S_F u \
+               neglected), 'exact' the stationary covariance from the Lyapunov equation A P + P Aᵀ + B S0 Bᵀ = 0; their \
+               difference is the thesis' approximation error. The thesis' quarter-car labels are swapped (misprint 5)."
+            .into(),
+        tables: vec![Table {
+            caption: "Mean square, coefficient of S0/β".into(),
+            header: ["model", "case", "coordinate", "thesis", "modal-diagonal", "exact", "approximation error"].map(String::from).to_vec(),
+            rows,
+        }],
+        figures: Vec::new(),
+    })
+}
+
+fn harmonic_section(fmu_dir: &Path, figures: &Path) -> Result<Section, String> {
+    let mut rows = Vec::new();
+    let mut list = Vec::new();
+    for (case, wavelength, thesis_figures) in HARMONIC_CASES {
+        let (spec, assignments, _) = parameters(case)?;
+        let excitation = Excitation { wavelength, speed: SPEED, amplitude: AMPLITUDE, duration: 10.0, step: 0.001, wheelbase_delay: false };
+        let run = harmonic::simulate(spec, &fmu_path(fmu_dir, case.model)?, &assignments, &excitation)?;
+        let file = format!("harmonic-{}-{}-L{}.svg", case.model, case.label.replace([' ', '=', '.', '/'], ""), wavelength);
+        let title = format!("{} ({}), L = {wavelength} m, ω = {:.3} rad/s", case.model, case.label, excitation.omega());
+        harmonic::plot(&figures.join(&file), &title, &run)?;
+        list.push((file, format!("{title}: road input and FMU response from rest (thesis figures {thesis_figures})")));
+        for t in run.outputs.iter().filter(|t| t.name == "body.z" || t.name == "body.pitch" || t.name == "body.roll" || t.name.ends_with("wheel.z")) {
+            rows.push(vec![
+                case.model.to_string(),
+                case.label.to_string(),
+                format!("{wavelength}"),
+                format!("{:.3}", excitation.omega()),
+                t.name.clone(),
+                format!("{:.4e}", t.steady.amplitude),
+                format!("{:.4}", t.steady.amplitude / AMPLITUDE),
+                format!("{:.1}", t.steady.phase.to_degrees()),
+            ]);
+        }
+    }
+    Ok(Section {
+        title: "Harmonic base excitation (thesis §3.2)".into(),
+        text: format!(
+            "Road y = Y sin(2π v t / L), Y = {AMPLITUDE} m, v = 50 km/h, all wheels in phase, from rest; each figure is a \
+             run of the packaged FMU through its C API with a 1 ms communication step. The table gives the analytic \
+             steady state |G(iω)| Y and its phase."
+        ),
+        tables: vec![Table {
+            caption: "Steady-state amplitudes".into(),
+            header: ["model", "case", "L (m)", "ω (rad/s)", "output", "amplitude", "amplitude / Y", "phase (deg)"].map(String::from).to_vec(),
+            rows,
+        }],
+        figures: list,
+    })
+}
+
+fn transmissibility_section(figures: &Path) -> Result<Section, String> {
+    let mut list = Vec::new();
+    for case in [&QUARTER, &BICYCLE_10000, &HALF_0] {
+        let (spec, _, parameters) = parameters(case)?;
+        let ss = StateSpace::new(spec, &parameters);
+        let delays = vec![0.0; spec.def.roads.len()];
+        let omegas: Vec<f64> = (0..=600).map(|k| 0.5 * 10f64.powf(k as f64 / 200.0)).collect();
+        let responses = omegas.iter().map(|&w| response(&ss, w, &delays)).collect::<Result<Vec<_>, _>>()?;
+        let series = spec
+            .outputs
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| matches!(o.name.as_str(), "body.z" | "body.pitch" | "body.roll") || o.name.ends_with("wheel.z"))
+            .map(|(i, o)| Series { label: o.name.clone(), points: omegas.iter().zip(&responses).map(|(w, g)| (*w, g[i].norm())).collect() })
+            .collect::<Vec<_>>();
+        let markers: Vec<(f64, String)> = [6.0, 14.85, 15.0, 18.0]
+            .iter()
+            .filter(|l| case.model == "QuarterCar2DOF" || **l != 14.85 && **l != 18.0)
+            .filter(|l| case.model != "QuarterCar2DOF" || **l != 15.0)
+            .map(|l| (2.0 * PI * SPEED / l, format!("L={l}")))
+            .collect();
+        let file = format!("transmissibility-{}.svg", case.model);
+        let title = format!("{}: |G(iω)| per unit road amplitude, wheels in phase", case.model);
+        plot::transmissibility(&figures.join(&file), &title, "ω (rad/s)", &series, &markers)?;
+        list.push((file, format!("{title}; vertical lines: the thesis' excitation frequencies at 50 km/h")));
+    }
+    Ok(Section {
+        title: "Transmissibility".into(),
+        text: "Magnitude of the transfer function from road elevation (with its velocity, all wheels in phase) to \
+               the body and wheel coordinates (angles in rad per m). The marked frequencies are ω_b = 2π v / L of the thesis' cases."
+            .into(),
+        tables: Vec::new(),
+        figures: list,
+    })
+}
+
+fn ride_section() -> Result<Section, String> {
+    let mut tables = Vec::new();
+    let max_frequency = ISO_8608_MAX_SPATIAL_FREQUENCY * SPEED;
+    for spec in Spec::all() {
+        let parameters = spec.defaults();
+        let mut rows = Vec::new();
+        for (class, gd) in &ride::ROAD_CLASSES[..5] {
+            let white = ride::metrics(spec, &parameters, &ride::Ride::new(spec, &parameters, *gd, SPEED, false, None));
+            let limited = ride::metrics(spec, &parameters, &ride::Ride::new(spec, &parameters, *gd, SPEED, false, Some(max_frequency)));
+            let show = |r: Rms| r.value().map_or("unbounded".to_string(), |v| format!("{v:.3e}"));
+            let body = white.iter().find(|m| m.name == "body.a").expect("every model has body.a");
+            let wk = body.rms_wk.and_then(Rms::value);
+            let mut row = vec![
+                class.to_string(),
+                show(body.rms),
+                wk.map_or("-".into(), |v| format!("{v:.3e}")),
+                wk.map_or("-".into(), comfort),
+            ];
+            for m in white.iter().filter(|m| m.name.ends_with("suspension.deflection")) {
+                row.push(show(m.rms));
+            }
+            for m in limited.iter().filter(|m| m.name.ends_with("tire.force")) {
+                row.push(show(m.rms));
+                row.push(m.liftoff_probability.map_or("-".into(), |p| format!("{p:.2e}")));
+            }
+            rows.push(row);
+        }
+        let mut header: Vec<String> = ["class", "body.a RMS (m/s²)", "Wk RMS (m/s²)", "ISO 2631 comfort"].map(String::from).to_vec();
+        for o in spec.outputs.iter().filter(|o| o.name.ends_with("suspension.deflection")) {
+            header.push(format!("{} RMS (m)", o.name));
+        }
+        for o in spec.outputs.iter().filter(|o| o.name.ends_with("tire.force")) {
+            header.push(format!("{} RMS (N)*", o.name));
+            header.push("P(lift-off)*".into());
+        }
+        tables.push(Table { caption: format!("{} at 50 km/h, thesis defaults", spec.def.name), header, rows });
+    }
+    Ok(Section {
+        title: "Ride on ISO 8608 roads".into(),
+        text: format!(
+            "ISO 8608 roads of classes A–E (waviness 2, so the road velocity is white) at 50 km/h, thesis parameters. \
+             Wheels on one track see the same profile, the bicycle car's rear wheel delayed by the wheelbase; the half \
+             car's left and right tracks are uncorrelated. Mean squares are frequency-domain integrals by adaptive \
+             Gauss–Kronrod quadrature to a relative tolerance of {:e}. With rayleigh.beta = 0.08 s each tire carries a \
+             damper of β k_t = 12 kN·s/m on the road, so under white road velocity the dynamic tire load has infinite \
+             variance (as does the one-DOF car's body acceleration); columns marked * therefore use the road spectrum \
+             up to ISO 8608's highest spatial frequency, {ISO_8608_MAX_SPATIAL_FREQUENCY} cycles/m ({max_frequency:.1} Hz at 50 km/h).",
+            ride::RELATIVE_TOLERANCE
+        ),
+        tables,
+        figures: Vec::new(),
+    })
+}
+
+fn html(sections: &[Section]) -> String {
+    let mut s = String::from(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>Random vibration of a road vehicle — reproduced</title>
+<style>
+body { font-family: system-ui, sans-serif; max-width: 70em; margin: 2em auto; padding: 0 1em; line-height: 1.45; color: #222; }
+table { border-collapse: collapse; margin: 0.8em 0 1.8em; font-size: 0.92em; }
+caption { text-align: left; font-weight: 600; padding-bottom: 0.3em; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; }
+th { background: #f0f0f0; }
+td:first-child, th:first-child { text-align: left; }
+figure { margin: 1em 0 2em; }
+figure img { max-width: 100%; border: 1px solid #ddd; }
+figcaption { font-size: 0.9em; color: #555; }
+</style></head><body>
+<h1>Random vibration of a road vehicle — chapter 3 reproduced</h1>
+<p>Generated by ridefmu from the packaged FMUs and the models' state space.</p>
+"#,
+    );
+    for section in sections {
+        let _ = write!(s, "<h2>{}</h2>\n<p>{}</p>\n", escape(&section.title), escape(&section.text));
+        for t in &section.tables {
+            s += &t.html();
+        }
+        for (file, caption) in &section.figures {
+            let _ = writeln!(s, "<figure><img src=\"figures/{file}\" alt=\"{}\"><figcaption>{}</figcaption></figure>", escape(caption), escape(caption));
+        }
+    }
+    s + "</body></html>\n"
+}
+
+fn markdown(sections: &[Section]) -> String {
+    let mut s = String::from("# Random vibration of a road vehicle — chapter 3 reproduced\n\n");
+    for section in sections {
+        let _ = write!(s, "## {}\n\n{}\n\n", section.title, section.text);
+        for t in &section.tables {
+            s += &t.markdown();
+        }
+        for (file, caption) in &section.figures {
+            let _ = write!(s, "![{caption}](figures/{file})\n\n");
+        }
+    }
+    s
+}
+
+/// Writes one file through a temporary name, so a failure leaves no partial file.
+pub fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<(), String>) -> Result<(), String> {
+    let partial = path.with_extension("partial.svg");
+    write(&partial).and_then(|()| std::fs::rename(&partial, path).map_err(|e| format!("cannot write {}: {e}", path.display()))).inspect_err(|_| {
+        let _ = std::fs::remove_file(&partial);
+    })
+}
+
+pub fn build(out: &Path, fmu_dir: &Path) -> Result<(), String> {
+    let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = out.file_name().ok_or_else(|| format!("{} is not a folder name", out.display()))?.to_string_lossy();
+    let staging = parent.join(format!(".{name}.partial-{}", std::process::id()));
+    let built = (|| {
+        let figures = staging.join("figures");
+        std::fs::create_dir_all(&figures).map_err(|e| format!("cannot create {}: {e}", figures.display()))?;
+        let sections = vec![
+            frequencies_section(fmu_dir)?,
+            mean_square_section()?,
+            harmonic_section(fmu_dir, &figures)?,
+            transmissibility_section(&figures)?,
+            ride_section()?,
+        ];
+        let write = |file: &str, text: String| std::fs::write(staging.join(file), text).map_err(|e| format!("cannot write {file}: {e}"));
+        write("index.html", html(&sections))?;
+        write("report.md", markdown(&sections))?;
+        if out.exists() {
+            std::fs::remove_dir_all(out).map_err(|e| format!("cannot replace {}: {e}", out.display()))?;
+        }
+        std::fs::rename(&staging, out).map_err(|e| format!("cannot move the report to {}: {e}", out.display()))
+    })();
+    if built.is_err() {
+        let _ = std::fs::remove_dir_all(&staging);
+    }
+    built?;
+    println!("{}", out.join("index.html").display());
+    Ok(())
+}

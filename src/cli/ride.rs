@@ -1,0 +1,103 @@
+//! `ridefmu ride`: ride comfort and road holding on an ISO 8608 road.
+
+use ridefmu::analysis::ride::{self, Metric, RELATIVE_TOLERANCE, Ride, Rms};
+use ridefmu::analysis::weighting::comfort;
+use ridefmu::spec::Spec;
+use serde_json::{Map, Value, json};
+
+pub struct Road {
+    pub class: String,
+    pub speed: f64,
+    pub coherent: bool,
+    pub max_frequency: Option<f64>,
+}
+
+pub fn compute(spec: &'static Spec, parameters: &[f64], road: &Road) -> Result<Vec<Metric>, String> {
+    let gd = ride::road_class(&road.class)?;
+    let model = Ride::new(spec, parameters, gd, road.speed, road.coherent, road.max_frequency);
+    Ok(ride::metrics(spec, parameters, &model))
+}
+
+fn rms_json(rms: Rms) -> Value {
+    rms.value().map_or(Value::Null, Value::from)
+}
+
+pub fn to_json(spec: &Spec, road: &Road, metrics: &[Metric]) -> Value {
+    let mut map = Map::new();
+    let mut worst: f64 = 0.0;
+    for m in metrics {
+        let mut entry = Map::new();
+        entry.insert("rms".into(), rms_json(m.rms));
+        if let Rms::Finite { relative_error, .. } = m.rms {
+            worst = worst.max(relative_error);
+        } else {
+            entry.insert("unbounded".into(), Value::Bool(true));
+        }
+        if let Some(wk) = m.rms_wk {
+            entry.insert("rms_wk".into(), rms_json(wk));
+            if let Some(v) = wk.value() {
+                entry.insert("comfort".into(), comfort(v).into());
+            }
+        }
+        if let Some(load) = m.static_load {
+            entry.insert("static_load".into(), load.into());
+            entry.insert("liftoff_probability".into(), m.liftoff_probability.map_or(Value::Null, Value::from));
+        }
+        map.insert(m.name.clone(), Value::Object(entry));
+    }
+    json!({
+        "model": spec.def.name,
+        "road_class": road.class.to_ascii_uppercase(),
+        "speed": road.speed,
+        "coherent": road.coherent,
+        "max_frequency": road.max_frequency,
+        "metrics": map,
+        "integration": {
+            "method": "adaptive Gauss-Kronrod 7/15 over frequency, panels between the natural frequencies, mapped tail to infinity",
+            "relative_tolerance": RELATIVE_TOLERANCE,
+            "largest_estimated_relative_error": worst,
+        },
+    })
+}
+
+pub fn run(spec: &'static Spec, parameters: &[f64], road: &Road, as_json: bool) -> Result<(), String> {
+    let metrics = compute(spec, parameters, road)?;
+    if as_json {
+        println!("{}", serde_json::to_string_pretty(&to_json(spec, road, &metrics)).expect("JSON"));
+        return Ok(());
+    }
+    let band = road.max_frequency.map_or("white road velocity".to_string(), |f| format!("road spectrum up to {f} Hz"));
+    println!(
+        "{} on an ISO 8608 class {} road at {:.2} m/s ({:.1} km/h), {band}{}",
+        spec.def.name,
+        road.class.to_ascii_uppercase(),
+        road.speed,
+        road.speed * 3.6,
+        if road.coherent { ", tracks coherent" } else { "" }
+    );
+    println!("{:<30} {:>12} {:>12} {:>12}  comfort", "metric", "RMS", "Wk RMS", "P(lift-off)");
+    let mut unbounded = false;
+    for m in &metrics {
+        let mut show = |r: Option<Rms>| match r {
+            Some(Rms::Finite { rms, .. }) => format!("{rms:.4e}"),
+            Some(Rms::Unbounded) => {
+                unbounded = true;
+                "unbounded".into()
+            }
+            None => String::new(),
+        };
+        let rms = show(Some(m.rms));
+        let wk = show(m.rms_wk);
+        let liftoff = m.liftoff_probability.map_or(String::new(), |p| format!("{p:.3e}"));
+        let band = m.rms_wk.and_then(Rms::value).map_or(String::new(), comfort);
+        println!("{:<30} {rms:>12} {wk:>12} {liftoff:>12}  {band}", m.name);
+    }
+    if unbounded {
+        println!(
+            "unbounded: the output feeds through the road velocity by a damper on the road (tire damping or \
+             rayleigh.beta), and white road velocity has infinite power; set that damping to 0 or limit the \
+             road spectrum with --max-frequency"
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,90 @@
+//! The analyses against independent references: ISO 2631-1's tabulated Wk weighting, the
+//! wheelbase-filter zeros of a symmetric bicycle car, and the statics of the wheel loads.
+
+use ridefmu::analysis::ride::{self, GRAVITY, Ride};
+use ridefmu::analysis::weighting::{comfort, wk};
+use ridefmu::spec::Spec;
+
+/// ISO 2631-1:1997 Table 3, Wk weighting factors at the one-third-octave band centres.
+const TABLE_3: [(f64, f64); 23] = [
+    (0.5, 0.418), (0.63, 0.459), (0.8, 0.477), (1.0, 0.482), (1.25, 0.484), (1.6, 0.494), (2.0, 0.531),
+    (2.5, 0.631), (3.15, 0.804), (4.0, 0.967), (5.0, 1.039), (6.3, 1.054), (8.0, 1.036), (10.0, 0.988),
+    (12.5, 0.902), (16.0, 0.768), (20.0, 0.636), (25.0, 0.513), (31.5, 0.405), (40.0, 0.314),
+    (50.0, 0.246), (63.0, 0.186), (80.0, 0.132),
+];
+
+#[test]
+fn wk_matches_iso_2631_table_3() {
+    for (f, factor) in TABLE_3 {
+        // The table prints three decimals at the nominal band centres; two of its entries
+        // (1.25 and 16 Hz) are one unit in the last digit below the rounded filter value, so
+        // the bound is one unit in that digit.
+        let gain = wk(f).norm();
+        assert!((gain - factor).abs() < 0.001, "Wk({f} Hz) = {gain:.5}, table {factor}");
+    }
+}
+
+#[test]
+fn comfort_bands_follow_annex_c() {
+    assert_eq!(comfort(0.2), "not uncomfortable");
+    assert_eq!(comfort(0.4), "a little uncomfortable");
+    assert_eq!(comfort(0.55), "a little uncomfortable to fairly uncomfortable");
+    assert_eq!(comfort(1.4), "uncomfortable to very uncomfortable");
+    assert_eq!(comfort(3.0), "extremely uncomfortable");
+}
+
+fn symmetric_bicycle() -> (&'static Spec, Vec<f64>) {
+    let spec = Spec::find("BicycleCar").unwrap();
+    let mut p = spec.defaults();
+    p[spec.parameter("rear.distance").unwrap()] = 1.4;
+    p[spec.parameter("body.pitchInertia").unwrap()] = 1000.0;
+    (spec, p)
+}
+
+#[test]
+fn wheelbase_filter_zeros_of_a_symmetric_bicycle_car() {
+    let (spec, p) = symmetric_bicycle();
+    let speed = 20.0;
+    let l = 2.8;
+    let ride = Ride::new(spec, &p, 256e-6, speed, false, None);
+    let output = |name: &str| spec.outputs.iter().position(|o| o.name == name).unwrap();
+    let (bounce, pitch) = (output("body.a"), output("body.pitchAcc"));
+    // Bounce sees (front + rear) / 2: zero where the delay l/v is half a period; pitch sees
+    // the difference: zero where it is a whole period.
+    for k in 0..4 {
+        for (o, f) in [(bounce, (2 * k + 1) as f64 * speed / (2.0 * l)), (pitch, (k + 1) as f64 * speed / l)] {
+            // 5 % away the wheelbase filter alone is |1 ± e^{-i 0.05 π}|² ≈ 0.025 of its peak;
+            // at the zero only the roundoff of the two wheels' transfer functions is left.
+            let at = ride.psd(o, f, false);
+            let near = ride.psd(o, f * 1.05, false).max(ride.psd(o, f * 0.95, false));
+            assert!(at <= 1e-10 * near, "{} at {f:.4} Hz: {at:e} vs {near:e} nearby", spec.outputs[o].name);
+        }
+        // And not at the other family: there the two wheels add up.
+        let f = (k + 1) as f64 * speed / l;
+        assert!(ride.psd(bounce, f, false) > 1e-6 * ride.psd(bounce, f * 1.05, false));
+    }
+}
+
+#[test]
+fn static_wheel_loads_follow_the_lever_rule() {
+    let qc = Spec::find("QuarterCar2DOF").unwrap();
+    let loads = ride::static_loads(qc, &qc.defaults());
+    assert_eq!(loads.len(), 1);
+    assert!((loads[0].1 - (271.25 + 40.0) * GRAVITY).abs() < 1e-9);
+    let bc = Spec::find("BicycleCar").unwrap();
+    let loads = ride::static_loads(bc, &bc.defaults());
+    let (m, a1, a2) = (542.5, 1.4, 1.47);
+    assert!((loads[0].1 - (m * a2 / (a1 + a2) + 40.0) * GRAVITY).abs() < 1e-8);
+    assert!((loads[1].1 - (m * a1 / (a1 + a2) + 40.0) * GRAVITY).abs() < 1e-8);
+    let hc = Spec::find("HalfCar").unwrap();
+    let loads = ride::static_loads(hc, &hc.defaults());
+    let (b1, b2) = (0.7, 0.75);
+    assert!((loads[0].1 - (m * b2 / (b1 + b2) + 40.0) * GRAVITY).abs() < 1e-8);
+    assert!((loads[1].1 - (m * b1 / (b1 + b2) + 40.0) * GRAVITY).abs() < 1e-8);
+    // The thesis' anti-roll bar is a torsional spring from the body to the ground: it takes
+    // a share of the static moment, but the wheels still carry the whole weight.
+    let mut p = hc.defaults();
+    p[hc.parameter("antiroll.stiffness").unwrap()] = 10000.0;
+    let total: f64 = ride::static_loads(hc, &p).iter().map(|l| l.1).sum();
+    assert!((total - (m + 80.0) * GRAVITY).abs() < 1e-8);
+}
