@@ -11,6 +11,7 @@ use ridefmu::spec::Spec;
 use ridefmu::system::StateSpace;
 use serde_json::{Map, json};
 
+use super::sci;
 use super::args;
 use super::plot::{self, Panel, Series};
 
@@ -34,7 +35,7 @@ impl Excitation {
 /// A time response of every output with its analytic steady state.
 pub struct Response {
     pub time: Vec<f64>,
-    /// Road inputs as applied over each step (held from the step's start).
+    /// Road inputs at each time, each held over the step that starts there.
     pub inputs: Vec<(String, Vec<f64>)>,
     pub outputs: Vec<Trace>,
     pub delays: Vec<f64>,
@@ -78,29 +79,28 @@ pub fn simulate(spec: &'static Spec, fmu_path: &Path, assignments: &[(String, f6
     let output_vrs = output_names.iter().map(|n| fmu.value_reference(n)).collect::<Result<Vec<_>, _>>()?;
     let inputs_at = |t: f64| -> Vec<f64> { delays.iter().flat_map(|&tau| { let (z, v) = road(e, t, tau); [z, v] }).collect() };
 
+    // Sample k holds the time t_k, the road at t_k (applied over the step that starts there)
+    // and the outputs read at t_k (after the step that ends there, before the next input).
     let mut time = Vec::with_capacity(steps + 1);
     let mut inputs: Vec<Vec<f64>> = vec![Vec::with_capacity(steps + 1); input_vrs.len()];
     let mut outputs: Vec<Vec<f64>> = vec![Vec::with_capacity(steps + 1); output_vrs.len()];
     let mut y = vec![0.0; output_vrs.len()];
-    let mut record = |t: f64, u: &[f64], y: &[f64]| {
-        time.push(t);
-        inputs.iter_mut().zip(u).for_each(|(series, v)| series.push(*v));
-        outputs.iter_mut().zip(y).for_each(|(series, v)| series.push(*v));
-    };
     instance.enter_initialization_mode()?;
-    let mut u = inputs_at(0.0);
-    instance.set_real(&input_vrs, &u)?;
+    instance.set_real(&input_vrs, &inputs_at(0.0))?;
     instance.exit_initialization_mode()?;
-    instance.get_real(&output_vrs, &mut y)?;
-    record(0.0, &u, &y);
-    for k in 0..steps {
+    for k in 0..=steps {
         let t = k as f64 * e.step;
-        u = inputs_at(t);
-        instance.set_real(&input_vrs, &u)?;
-        instance.do_step(t, e.step)?;
+        if k > 0 {
+            instance.do_step((k - 1) as f64 * e.step, e.step)?;
+        }
         instance.get_real(&output_vrs, &mut y)?;
-        // The value recorded at t + h is the input held over the step just taken.
-        record((k + 1) as f64 * e.step, &u, &y);
+        let u = inputs_at(t);
+        if k < steps {
+            instance.set_real(&input_vrs, &u)?;
+        }
+        time.push(t);
+        inputs.iter_mut().zip(&u).for_each(|(series, v)| series.push(*v));
+        outputs.iter_mut().zip(&y).for_each(|(series, v)| series.push(*v));
     }
     instance.terminate()?;
 
@@ -209,7 +209,12 @@ pub fn print(spec: &Spec, e: &Excitation, r: &Response) {
     }
     println!("{:<30} {:>14} {:>10} {:>14}", "output", "steady ampl.", "phase deg", "run tail ampl.");
     for t in &r.outputs {
-        let tail = t.tail_amplitude.map_or("-".to_string(), |a| format!("{a:.6e}"));
-        println!("{:<30} {:>14.6e} {:>10.2} {:>14}", t.name, t.steady.amplitude, degrees(t.steady.phase), tail);
+        let tail = t.tail_amplitude.map_or("-".to_string(), |a| sci(a, 6));
+        println!("{:<30} {:>14} {:>10.2} {:>14}", t.name, sci(t.steady.amplitude, 6), degrees(t.steady.phase), tail);
     }
+    println!(
+        "The run holds each input over its step, as fmpy does; outputs that the road drives directly (wheel \
+         accelerations, tire deflections and loads) lag by half a step in that term and meet the steady state as \
+         --step shrinks."
+    );
 }

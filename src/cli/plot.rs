@@ -5,6 +5,8 @@ use std::path::Path;
 use plotters::coord::combinators::IntoLogRange;
 use plotters::prelude::*;
 
+use super::sci;
+
 pub struct Series {
     pub label: String,
     pub points: Vec<(f64, f64)>,
@@ -37,6 +39,11 @@ fn failed(path: &Path, e: impl std::fmt::Display) -> String {
     format!("cannot draw {}: {e}", path.display())
 }
 
+/// A tick label with three significant digits; ticks within roundoff of zero read 0.
+fn tick(v: f64, span: f64) -> String {
+    if v.abs() < 1e-9 * span { "0".into() } else { sci(v, 2) }
+}
+
 /// Panels stacked vertically over a common time axis.
 pub fn time_histories(path: &Path, title: &str, panels: &[Panel]) -> Result<(), String> {
     let root = SVGBackend::new(path, (900, 260 * panels.len() as u32 + 40)).into_drawing_area();
@@ -55,7 +62,7 @@ pub fn time_histories(path: &Path, title: &str, panels: &[Panel]) -> Result<(), 
             .configure_mesh()
             .x_desc("time (s)")
             .y_desc(panel.y_label.as_str())
-            .y_label_formatter(&|v| format!("{v:.3e}"))
+            .y_label_formatter(&|v| tick(*v, y1 - y0))
             .draw()
             .map_err(|e| failed(path, e))?;
         for (k, s) in panel.series.iter().enumerate() {
@@ -81,7 +88,8 @@ pub fn time_histories(path: &Path, title: &str, panels: &[Panel]) -> Result<(), 
 pub fn transmissibility(path: &Path, title: &str, x_label: &str, series: &[Series], markers: &[(f64, String)]) -> Result<(), String> {
     let root = SVGBackend::new(path, (900, 520)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| failed(path, e))?;
-    let (x0, x1) = range(series.iter().flat_map(|s| s.points.iter().map(|q| q.0)));
+    let xs = series.iter().flat_map(|s| s.points.iter().map(|q| q.0)).filter(|x| *x > 0.0);
+    let (x0, x1) = xs.fold((f64::INFINITY, 0.0_f64), |(lo, hi), x| (lo.min(x), hi.max(x)));
     let positive = series.iter().flat_map(|s| s.points.iter().map(|q| q.1)).filter(|v| *v > 0.0);
     let (lo, hi) = positive.fold((f64::INFINITY, 0.0_f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
     let (y0, y1) = (lo.max(hi * 1e-6) / 2.0, hi * 2.0);
@@ -90,13 +98,13 @@ pub fn transmissibility(path: &Path, title: &str, x_label: &str, series: &[Serie
         .margin(12)
         .x_label_area_size(36)
         .y_label_area_size(70)
-        .build_cartesian_2d((x0.max(1e-3)..x1).log_scale(), (y0..y1).log_scale())
+        .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
         .map_err(|e| failed(path, e))?;
     chart
         .configure_mesh()
         .x_desc(x_label)
         .y_desc("|G(iω)|")
-        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .y_label_formatter(&|v| sci(*v, 0))
         .draw()
         .map_err(|e| failed(path, e))?;
     for (k, s) in series.iter().enumerate() {
@@ -107,11 +115,13 @@ pub fn transmissibility(path: &Path, title: &str, x_label: &str, series: &[Serie
             .label(s.label.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
     }
-    for (x, label) in markers {
+    for (k, (x, label)) in markers.iter().enumerate() {
         let style = BLACK.mix(0.6).stroke_width(1);
         chart.draw_series(LineSeries::new([(*x, y0), (*x, y1)], style)).map_err(|e| failed(path, e))?;
+        // Staggered, so that labels of close frequencies do not overlap.
+        let height = y1 / 1.5 / 1.8_f64.powi(k as i32 % 2);
         chart
-            .draw_series([Text::new(label.clone(), (*x, y1 / 1.5), ("sans-serif", 13))])
+            .draw_series([Text::new(label.clone(), (*x, height), ("sans-serif", 13))])
             .map_err(|e| failed(path, e))?;
     }
     chart

@@ -4,6 +4,8 @@ use ridefmu::analysis::random::wheel_force_response;
 use ridefmu::spec::Spec;
 use serde_json::{Map, json};
 
+use super::sci;
+
 pub fn run(spec: &'static Spec, parameters: &[f64], s0: f64, as_json: bool) -> Result<(), String> {
     let rows = wheel_force_response(spec, parameters, s0)?;
     let beta = parameters[spec.beta];
@@ -26,11 +28,11 @@ pub fn run(spec: &'static Spec, parameters: &[f64], s0: f64, as_json: bool) -> R
     println!("{:<16} {:>14} {:>14} {:>18} {:>10}", "coordinate", "modal-diagonal", "exact", "modal x beta/S0", "error");
     for r in &rows {
         println!(
-            "{:<16} {:>14.6e} {:>14.6e} {:>18.5e} {:>9.3}%",
+            "{:<16} {:>14} {:>14} {:>18} {:>9.3}%",
             r.coordinate,
-            r.modal_diagonal,
-            r.exact,
-            r.modal_diagonal * beta / s0,
+            sci(r.modal_diagonal, 6),
+            sci(r.exact, 6),
+            sci(r.modal_diagonal * beta / s0, 5),
             100.0 * (r.modal_diagonal / r.exact - 1.0)
         );
     }

@@ -15,6 +15,7 @@ use ridefmu::loader::{Fmu, Instance};
 use ridefmu::spec::Spec;
 use ridefmu::system::StateSpace;
 
+use super::sci;
 use super::args;
 use super::harmonic::{self, Excitation};
 use super::plot::{self, Series};
@@ -184,9 +185,9 @@ fn mean_square_section() -> Result<Section, String> {
                 case.model.to_string(),
                 case.label.to_string(),
                 r.coordinate.clone(),
-                format!("{t:.5e}"),
-                format!("{:.5e}", r.modal_diagonal * beta),
-                format!("{:.5e}", r.exact * beta),
+                sci(*t, 5),
+                sci(r.modal_diagonal * beta, 5),
+                sci(r.exact * beta, 5),
                 format!("{:+.2}%", 100.0 * (r.modal_diagonal / r.exact - 1.0)),
             ]);
         }
@@ -225,7 +226,7 @@ fn harmonic_section(fmu_dir: &Path, figures: &Path) -> Result<Section, String> {
                 format!("{wavelength}"),
                 format!("{:.3}", excitation.omega()),
                 t.name.clone(),
-                format!("{:.4e}", t.steady.amplitude),
+                sci(t.steady.amplitude, 4),
                 format!("{:.4}", t.steady.amplitude / AMPLITUDE),
                 format!("{:.1}", t.steady.phase.to_degrees()),
             ]);
@@ -292,13 +293,13 @@ fn ride_section() -> Result<Section, String> {
         for (class, gd) in &ride::ROAD_CLASSES[..5] {
             let white = ride::metrics(spec, &parameters, &ride::Ride::new(spec, &parameters, *gd, SPEED, false, None));
             let limited = ride::metrics(spec, &parameters, &ride::Ride::new(spec, &parameters, *gd, SPEED, false, Some(max_frequency)));
-            let show = |r: Rms| r.value().map_or("unbounded".to_string(), |v| format!("{v:.3e}"));
+            let show = |r: Rms| r.value().map_or("unbounded".to_string(), |v| sci(v, 3));
             let body = white.iter().find(|m| m.name == "body.a").expect("every model has body.a");
             let wk = body.rms_wk.and_then(Rms::value);
             let mut row = vec![
                 class.to_string(),
                 show(body.rms),
-                wk.map_or("-".into(), |v| format!("{v:.3e}")),
+                wk.map_or("-".into(), |v| sci(v, 3)),
                 wk.map_or("-".into(), comfort),
             ];
             for m in white.iter().filter(|m| m.name.ends_with("suspension.deflection")) {
@@ -306,7 +307,7 @@ fn ride_section() -> Result<Section, String> {
             }
             for m in limited.iter().filter(|m| m.name.ends_with("tire.force")) {
                 row.push(show(m.rms));
-                row.push(m.liftoff_probability.map_or("-".into(), |p| format!("{p:.2e}")));
+                row.push(m.liftoff_probability.map_or("-".into(), |p| sci(p, 2)));
             }
             rows.push(row);
         }

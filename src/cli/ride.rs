@@ -3,6 +3,7 @@
 use ridefmu::analysis::ride::{self, Metric, RELATIVE_TOLERANCE, Ride, Rms};
 use ridefmu::analysis::weighting::comfort;
 use ridefmu::spec::Spec;
+use super::sci;
 use serde_json::{Map, Value, json};
 
 pub struct Road {
@@ -79,7 +80,7 @@ pub fn run(spec: &'static Spec, parameters: &[f64], road: &Road, as_json: bool) 
     let mut unbounded = false;
     for m in &metrics {
         let mut show = |r: Option<Rms>| match r {
-            Some(Rms::Finite { rms, .. }) => format!("{rms:.4e}"),
+            Some(Rms::Finite { rms, .. }) => sci(rms, 4),
             Some(Rms::Unbounded) => {
                 unbounded = true;
                 "unbounded".into()
@@ -88,7 +89,7 @@ pub fn run(spec: &'static Spec, parameters: &[f64], road: &Road, as_json: bool) 
         };
         let rms = show(Some(m.rms));
         let wk = show(m.rms_wk);
-        let liftoff = m.liftoff_probability.map_or(String::new(), |p| format!("{p:.3e}"));
+        let liftoff = m.liftoff_probability.map_or(String::new(), |p| sci(p, 3));
         let band = m.rms_wk.and_then(Rms::value).map_or(String::new(), comfort);
         println!("{:<30} {rms:>12} {wk:>12} {liftoff:>12}  {band}", m.name);
     }

@@ -1,0 +1,112 @@
+"""The command-line analyses against the thesis' tables, scipy and closed forms."""
+
+import math
+
+import numpy as np
+import pytest
+import scipy.linalg
+import scipy.special
+
+import cli
+import oracle
+from oracle import MODELS
+
+G = 9.80665
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_modes_equal_scipy(model):
+    rng = np.random.default_rng(5)
+    p = oracle.random_parameters(model, rng)
+    out = cli.json_of("modes", model, *cli.sets(p))
+    m = oracle.Model(model, p)
+    omega, zeta, U = m.modes()
+    np.testing.assert_allclose(out["omega"], omega, rtol=1e-9)
+    np.testing.assert_allclose(out["zeta"], zeta, rtol=1e-9)
+    shapes = np.array(out["shapes"]).T
+    # Mass-normalized and equal to scipy's up to each mode's sign.
+    np.testing.assert_allclose(shapes.T @ m.M @ shapes, np.eye(m.n), atol=1e-10)
+    for k in range(m.n):
+        sign = np.sign(shapes[:, k] @ U[:, k])
+        np.testing.assert_allclose(shapes[:, k], sign * U[:, k], atol=1e-9 * np.abs(U[:, k]).max())
+    assert out["coordinates"] == [c[0] for c in oracle.COORDINATES[model]]
+
+
+# Thesis §3.3, coefficients of S0/beta (body, pitch/roll, wheels), its misprint 5 fixed.
+THESIS_RANDOM = [
+    ("QuarterCar2DOF", {}, [2.26125e-11, 1.95756e-11]),
+    ("BicycleCar", {"rear.suspension.stiffness": 8000.0}, [1.11877e-11, 5.53626e-12, 1.95762e-11, 2.00560e-11]),
+    ("BicycleCar", {}, [1.13129e-11, 5.49204e-12, 1.95763e-11, 1.95742e-11]),
+    ("HalfCar", {}, [1.13195e-11, 2.12666e-11, 1.95900e-11, 1.95890e-11]),
+    ("HalfCar", {"antiroll.stiffness": 10000.0}, [1.12579e-11, 5.30603e-12, 1.95551e-11, 1.95577e-11]),
+]
+
+
+@pytest.mark.parametrize("model, overrides, thesis", THESIS_RANDOM)
+def test_random_modal_diagonal_equals_the_thesis_and_exact_equals_scipy(model, overrides, thesis):
+    s0 = 3.0
+    out = cli.json_of("random", model, "--s0", s0, *cli.sets(overrides))
+    beta = out["beta"]
+    names = [c[0] for c in oracle.COORDINATES[model]]
+    got = [out["coordinates"][n]["modal_diagonal"] * beta / s0 for n in names]
+    # Five significant digits, as printed.
+    assert [float(f"{g:.5e}") for g in got] == thesis
+    m = oracle.Model(model, oracle.parameters(model, **overrides))
+    A, B = m.state_space()
+    BF = np.column_stack([B[:, 2 * i] / m.elements[t][2] for i, t in enumerate(oracle.TIRES[model])])
+    P = scipy.linalg.solve_continuous_lyapunov(A, -s0 * BF @ BF.T)
+    np.testing.assert_allclose([out["coordinates"][n]["exact"] for n in names], np.diag(P)[:m.n], rtol=1e-9)
+
+
+def closed_forms(ms, mu, ks, kt, cs, q):
+    """validation.md: quarter car, no tire damping, Rayleigh off, white road velocity q."""
+    travel = q * (ms + mu) / (2 * cs)
+    accel = q / (2 * ms**2) * (kt * cs + ks**2 * (ms + mu) / cs)
+    load = q / (2 * cs * ms**2) * (cs**2 * kt * (ms + mu)**2 + ks**2 * (ms + mu)**3
+                                    - 2 * ks * kt * ms * mu * (ms + mu) + kt**2 * ms**2 * mu)
+    return travel, accel, load
+
+
+GD = dict(zip("ABCDEFGH", [16e-6 * 4**k for k in range(8)]))
+
+
+def test_ride_equals_the_quarter_car_closed_forms():
+    rng = np.random.default_rng(8608)
+    for _ in range(12):
+        ms, mu = rng.uniform(150, 600), rng.uniform(20, 80)
+        ks, kt, cs = rng.uniform(5e3, 4e4), rng.uniform(1e5, 4e5), rng.uniform(300, 5000)
+        cls = "ABCDEFGH"[rng.integers(8)]
+        speed = rng.uniform(3, 45)
+        p = {"body.mass": ms, "wheel.mass": mu, "suspension.stiffness": ks, "tire.stiffness": kt,
+             "suspension.damping": cs, "tire.damping": 0.0, "rayleigh.alpha": 0.0, "rayleigh.beta": 0.0}
+        out = cli.json_of("ride", "QuarterCar2DOF", "--road-class", cls, "--speed", speed, *cli.sets(p))
+        q = 2 * math.pi**2 * 0.1**2 * GD[cls] * speed
+        travel, accel, load = closed_forms(ms, mu, ks, kt, cs, q)
+        metrics = out["metrics"]
+        assert metrics["suspension.deflection"]["rms"] ** 2 == pytest.approx(travel, rel=1e-3)
+        assert metrics["body.a"]["rms"] ** 2 == pytest.approx(accel, rel=1e-3)
+        assert metrics["tire.force"]["rms"] ** 2 == pytest.approx(load, rel=1e-3)
+        static = (ms + mu) * G
+        expected = 0.5 * scipy.special.erfc(static / (math.sqrt(load) * math.sqrt(2)))
+        assert metrics["tire.force"]["liftoff_probability"] == pytest.approx(expected, rel=1e-2, abs=1e-300)
+        assert out["integration"]["largest_estimated_relative_error"] < 1e-6
+
+
+def test_ride_reports_an_unbounded_tire_load_under_rayleigh_damping():
+    out = cli.json_of("ride", "QuarterCar2DOF", "--road-class", "C", "--speed", "50km/h")
+    assert out["metrics"]["tire.force"]["rms"] is None
+    assert out["metrics"]["tire.force"]["unbounded"] is True
+    assert out["metrics"]["body.a"]["rms"] > 0
+    limited = cli.json_of("ride", "QuarterCar2DOF", "--road-class", "C", "--speed", "50km/h", "--max-frequency", "39")
+    assert limited["metrics"]["tire.force"]["rms"] > 0
+
+
+def test_half_car_tracks_coherent_or_not():
+    # A symmetric half car: left and right transfer functions are mirror images.
+    kw = ("--road-class", "D", "--speed", "20", "--set", "right.distance=0.7")
+    independent = cli.json_of("ride", "HalfCar", *kw)["metrics"]
+    coherent = cli.json_of("ride", "HalfCar", *kw, "--coherent")["metrics"]
+    # The same profile under both wheels cannot roll it; only roundoff is left.
+    assert coherent["body.rollAcc"]["rms"] < 1e-6 * independent["body.rollAcc"]["rms"]
+    # Bounce sees both tracks: |H + H|^2 = 4 |H|^2 coherent against 2 |H|^2 independent.
+    assert coherent["body.a"]["rms"] ** 2 == pytest.approx(2 * independent["body.a"]["rms"] ** 2, rel=1e-8)
