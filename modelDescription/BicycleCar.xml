@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BicycleCar" guid="{e3c550d9-9289-5d20-b291-cedfe82004a6}" description="Bicycle car: body bounce and pitch on front and rear wheels (thesis §2.2.3, matrices 2.18–2.20)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="BicycleCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="BicycleCar" guid="{76503528-cb73-5779-99d5-d4d75ff71804}" description="Bicycle car: body bounce and pitch on front and rear wheels (thesis §2.2.3, matrices 2.18–2.20)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="BicycleCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="BicycleCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="3" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -216,28 +217,62 @@
     <ScalarVariable name="modal.zeta[4]" valueReference="53" description="Modal damping ratio of mode 4: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="der(body.z)" valueReference="54" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="29"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(body.pitch)" valueReference="55" description="Time derivative of body.pitch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="32"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(front.wheel.z)" valueReference="56" description="Time derivative of front.wheel.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="35"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rear.wheel.z)" valueReference="57" description="Time derivative of rear.wheel.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="38"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(body.v)" valueReference="58" description="Time derivative of body.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(body.pitchRate)" valueReference="59" description="Time derivative of body.pitchRate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="33"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(front.wheel.v)" valueReference="60" description="Time derivative of front.wheel.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="36"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rear.wheel.v)" valueReference="61" description="Time derivative of rear.wheel.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="39"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies="25 26" dependenciesKind="tunable tunable"/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies="27 28" dependenciesKind="tunable tunable"/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies="25" dependenciesKind="constant"/>
-      <Unknown index="44" dependencies="27" dependenciesKind="constant"/>
-      <Unknown index="45" dependencies="25 26" dependenciesKind="tunable tunable"/>
-      <Unknown index="46" dependencies="27 28" dependenciesKind="tunable tunable"/>
+      <Unknown index="29" dependencies="29" dependenciesKind="constant"/>
+      <Unknown index="30" dependencies="30" dependenciesKind="constant"/>
+      <Unknown index="31" dependencies="29 30 32 33 35 36 38 39" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="32" dependencies="32" dependenciesKind="constant"/>
+      <Unknown index="33" dependencies="33" dependenciesKind="constant"/>
+      <Unknown index="34" dependencies="29 30 32 33 35 36 38 39" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="35" dependencies="35" dependenciesKind="constant"/>
+      <Unknown index="36" dependencies="36" dependenciesKind="constant"/>
+      <Unknown index="37" dependencies="25 26 29 30 32 33 35 36" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="38" dependencies="38" dependenciesKind="constant"/>
+      <Unknown index="39" dependencies="39" dependenciesKind="constant"/>
+      <Unknown index="40" dependencies="27 28 29 30 32 33 38 39" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="41" dependencies="29 32 35" dependenciesKind="constant tunable constant"/>
+      <Unknown index="42" dependencies="29 32 38" dependenciesKind="constant tunable constant"/>
+      <Unknown index="43" dependencies="25 35" dependenciesKind="constant constant"/>
+      <Unknown index="44" dependencies="27 38" dependenciesKind="constant constant"/>
+      <Unknown index="45" dependencies="25 26 35 36" dependenciesKind="tunable tunable tunable tunable"/>
+      <Unknown index="46" dependencies="27 28 38 39" dependenciesKind="tunable tunable tunable tunable"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="55" dependencies="30" dependenciesKind="constant"/>
+      <Unknown index="56" dependencies="33" dependenciesKind="constant"/>
+      <Unknown index="57" dependencies="36" dependenciesKind="constant"/>
+      <Unknown index="58" dependencies="39" dependenciesKind="constant"/>
+      <Unknown index="59" dependencies="29 30 32 33 35 36 38 39" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="60" dependencies="29 30 32 33 35 36 38 39" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="61" dependencies="25 26 29 30 32 33 35 36" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="62" dependencies="27 28 29 30 32 33 38 39" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="29" dependencies="17"/>
       <Unknown index="30" dependencies="21"/>
@@ -265,6 +300,14 @@
       <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
       <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
       <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="55" dependencies="21"/>
+      <Unknown index="56" dependencies="22"/>
+      <Unknown index="57" dependencies="23"/>
+      <Unknown index="58" dependencies="24"/>
+      <Unknown index="59" dependencies="1 5 6 7 8 9 10 15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="60" dependencies="2 5 6 7 8 9 10 15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="61" dependencies="3 5 7 8 11 12 15 16 17 18 19 21 22 23 25 26"/>
+      <Unknown index="62" dependencies="4 6 9 10 13 14 15 16 17 18 20 21 22 24 27 28"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{21605233-4c3b-58eb-aaec-a2039263574c}" description="Half car: body bounce and roll on left and right wheels, with anti-roll bar (thesis §2.2.4, matrices 2.27–2.29)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{4f2e2827-40bc-5296-a831-53ce987dc786}" description="Half car: body bounce and roll on left and right wheels, with anti-roll bar (thesis §2.2.4, matrices 2.27–2.29)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="3" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -222,28 +223,62 @@
     <ScalarVariable name="modal.zeta[4]" valueReference="54" description="Modal damping ratio of mode 4: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="der(body.z)" valueReference="55" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(body.roll)" valueReference="56" description="Time derivative of body.roll" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="33"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(left.wheel.z)" valueReference="57" description="Time derivative of left.wheel.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="36"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(right.wheel.z)" valueReference="58" description="Time derivative of right.wheel.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="39"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(body.v)" valueReference="59" description="Time derivative of body.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="31"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(body.rollRate)" valueReference="60" description="Time derivative of body.rollRate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="34"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(left.wheel.v)" valueReference="61" description="Time derivative of left.wheel.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="37"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(right.wheel.v)" valueReference="62" description="Time derivative of right.wheel.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="40"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies="26 27" dependenciesKind="tunable tunable"/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies="28 29" dependenciesKind="tunable tunable"/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies="26" dependenciesKind="constant"/>
-      <Unknown index="45" dependencies="28" dependenciesKind="constant"/>
-      <Unknown index="46" dependencies="26 27" dependenciesKind="tunable tunable"/>
-      <Unknown index="47" dependencies="28 29" dependenciesKind="tunable tunable"/>
+      <Unknown index="30" dependencies="30" dependenciesKind="constant"/>
+      <Unknown index="31" dependencies="31" dependenciesKind="constant"/>
+      <Unknown index="32" dependencies="30 31 33 34 36 37 39 40" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="33" dependencies="33" dependenciesKind="constant"/>
+      <Unknown index="34" dependencies="34" dependenciesKind="constant"/>
+      <Unknown index="35" dependencies="30 31 33 34 36 37 39 40" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="36" dependencies="36" dependenciesKind="constant"/>
+      <Unknown index="37" dependencies="37" dependenciesKind="constant"/>
+      <Unknown index="38" dependencies="26 27 30 31 33 34 36 37" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="39" dependencies="39" dependenciesKind="constant"/>
+      <Unknown index="40" dependencies="40" dependenciesKind="constant"/>
+      <Unknown index="41" dependencies="28 29 30 31 33 34 39 40" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="42" dependencies="30 33 36" dependenciesKind="constant tunable constant"/>
+      <Unknown index="43" dependencies="30 33 39" dependenciesKind="constant tunable constant"/>
+      <Unknown index="44" dependencies="26 36" dependenciesKind="constant constant"/>
+      <Unknown index="45" dependencies="28 39" dependenciesKind="constant constant"/>
+      <Unknown index="46" dependencies="26 27 36 37" dependenciesKind="tunable tunable tunable tunable"/>
+      <Unknown index="47" dependencies="28 29 39 40" dependenciesKind="tunable tunable tunable tunable"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="56" dependencies="31" dependenciesKind="constant"/>
+      <Unknown index="57" dependencies="34" dependenciesKind="constant"/>
+      <Unknown index="58" dependencies="37" dependenciesKind="constant"/>
+      <Unknown index="59" dependencies="40" dependenciesKind="constant"/>
+      <Unknown index="60" dependencies="30 31 33 34 36 37 39 40" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="61" dependencies="30 31 33 34 36 37 39 40" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="62" dependencies="26 27 30 31 33 34 36 37" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="63" dependencies="28 29 30 31 33 34 39 40" dependenciesKind="tunable tunable tunable tunable tunable tunable tunable tunable"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="30" dependencies="18"/>
       <Unknown index="31" dependencies="22"/>
@@ -271,6 +306,14 @@
       <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="56" dependencies="22"/>
+      <Unknown index="57" dependencies="23"/>
+      <Unknown index="58" dependencies="24"/>
+      <Unknown index="59" dependencies="25"/>
+      <Unknown index="60" dependencies="1 5 6 7 8 9 10 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="61" dependencies="2 5 6 7 8 9 10 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="62" dependencies="3 5 7 8 11 12 16 17 18 19 20 22 23 24 26 27"/>
+      <Unknown index="63" dependencies="4 6 9 10 13 14 16 17 18 19 21 22 23 25 28 29"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar1DOF" guid="{a5cee7dc-1014-5f73-bb42-b643a2936ee4}" description="Quarter car, one degree of freedom: body bounce on a suspension resting on the road (thesis §2.2.1, eq. 2.4–2.5)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="QuarterCar1DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar1DOF" guid="{29675c92-53a4-53ad-a791-fa99b9ce05bc}" description="Quarter car, one degree of freedom: body bounce on a suspension resting on the road (thesis §2.2.1, eq. 2.4–2.5)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="QuarterCar1DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="QuarterCar1DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="3" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -87,14 +88,24 @@
     <ScalarVariable name="modal.zeta[1]" valueReference="14" description="Modal damping ratio of mode 1: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="der(body.z)" valueReference="15" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(body.v)" valueReference="16" description="Time derivative of body.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="11"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies="8 9" dependenciesKind="tunable tunable"/>
-      <Unknown index="13" dependencies="8" dependenciesKind="constant"/>
+      <Unknown index="10" dependencies="10" dependenciesKind="constant"/>
+      <Unknown index="11" dependencies="11" dependenciesKind="constant"/>
+      <Unknown index="12" dependencies="8 9 10 11" dependenciesKind="tunable tunable tunable tunable"/>
+      <Unknown index="13" dependencies="8 10" dependenciesKind="constant constant"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="16" dependencies="11" dependenciesKind="constant"/>
+      <Unknown index="17" dependencies="8 9 10 11" dependenciesKind="tunable tunable tunable tunable"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="10" dependencies="6"/>
       <Unknown index="11" dependencies="7"/>
@@ -102,6 +113,8 @@
       <Unknown index="13" dependencies="6 8"/>
       <Unknown index="14" dependencies="1 2"/>
       <Unknown index="15" dependencies="1 2 3 4 5"/>
+      <Unknown index="16" dependencies="7"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 7 8 9"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2DOF" guid="{86d8036b-4a87-5fba-8175-c5c5d99bca2f}" description="Quarter car, two degrees of freedom: body and wheel bounce (thesis §2.2.2, eq. 2.6–2.12)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="QuarterCar2DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2DOF" guid="{5636c292-aab1-576d-b115-059ffbeff2ea}" description="Quarter car, two degrees of freedom: body and wheel bounce (thesis §2.2.2, eq. 2.6–2.12)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="QuarterCar2DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="QuarterCar2DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="3" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -126,19 +127,37 @@
     <ScalarVariable name="modal.zeta[2]" valueReference="26" description="Modal damping ratio of mode 2: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="der(body.z)" valueReference="27" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(wheel.z)" valueReference="28" description="Time derivative of wheel.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(body.v)" valueReference="29" description="Time derivative of body.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(wheel.v)" valueReference="30" description="Time derivative of wheel.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="19"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies="13 14" dependenciesKind="tunable tunable"/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies="13" dependenciesKind="constant"/>
-      <Unknown index="23" dependencies="13 14" dependenciesKind="tunable tunable"/>
+      <Unknown index="15" dependencies="15" dependenciesKind="constant"/>
+      <Unknown index="16" dependencies="16" dependenciesKind="constant"/>
+      <Unknown index="17" dependencies="15 16 18 19" dependenciesKind="tunable tunable tunable tunable"/>
+      <Unknown index="18" dependencies="18" dependenciesKind="constant"/>
+      <Unknown index="19" dependencies="19" dependenciesKind="constant"/>
+      <Unknown index="20" dependencies="13 14 15 16 18 19" dependenciesKind="tunable tunable tunable tunable tunable tunable"/>
+      <Unknown index="21" dependencies="15 18" dependenciesKind="constant constant"/>
+      <Unknown index="22" dependencies="13 18" dependenciesKind="constant constant"/>
+      <Unknown index="23" dependencies="13 14 18 19" dependenciesKind="tunable tunable tunable tunable"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="28" dependencies="16" dependenciesKind="constant"/>
+      <Unknown index="29" dependencies="19" dependenciesKind="constant"/>
+      <Unknown index="30" dependencies="15 16 18 19" dependenciesKind="tunable tunable tunable tunable"/>
+      <Unknown index="31" dependencies="13 14 15 16 18 19" dependenciesKind="tunable tunable tunable tunable tunable tunable"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="15" dependencies="9"/>
       <Unknown index="16" dependencies="11"/>
@@ -153,6 +172,10 @@
       <Unknown index="25" dependencies="1 2 3 5"/>
       <Unknown index="26" dependencies="1 2 3 4 5 6 7 8"/>
       <Unknown index="27" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="28" dependencies="11"/>
+      <Unknown index="29" dependencies="12"/>
+      <Unknown index="30" dependencies="1 3 4 7 8 9 10 11 12"/>
+      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,30 +3,33 @@
 
 use nalgebra::DMatrix;
 
-/// `x⁺ = Φ x + Γ u`, exact for inputs held constant over the step (zero-order hold).
+/// `x⁺ = Φ x + Γ u + S u̇`, exact for inputs that are constant (`u̇ = 0`, zero-order hold) or
+/// linear (first-order hold) over the step.
 #[derive(Clone, Debug)]
 pub struct Discrete {
     states: usize,
     /// Row-major `[Φ | Γ]`, `states × (states + inputs)`, so that a row times `[x, u]` is the
     /// new state component.
     transition: Vec<f64>,
+    /// Row-major `S = ∫₀ʰ e^{A(h-s)} B s ds`, `states × inputs`: the response to input slopes.
+    slope: Vec<f64>,
 }
 
 impl Discrete {
-    /// Van Loan's augmented-matrix method: `exp([[A, B], [0, 0]] h) = [[Φ, Γ], [0, I]]`.
-    pub fn zero_order_hold(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Discrete {
+    /// Van Loan's augmented-matrix method, with the input and its slope as extra states over
+    /// the normalized step `τ = t / h`:
+    /// `exp([[A h, B h, 0], [0, 0, I], [0, 0, 0]]) = [[Φ, Γ, S / h], [0, I, I], [0, 0, I]]`.
+    pub fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Discrete {
         let n = a.nrows();
         let m = b.ncols();
-        let mut augmented = DMatrix::zeros(n + m, n + m);
+        let mut augmented = DMatrix::zeros(n + 2 * m, n + 2 * m);
         augmented.view_mut((0, 0), (n, n)).copy_from(&(a * h));
         augmented.view_mut((0, n), (n, m)).copy_from(&(b * h));
+        augmented.view_mut((n, n + m), (m, m)).fill_with_identity();
         let e = augmented.exp();
         let transition = (0..n).flat_map(|i| (0..n + m).map(move |j| (i, j))).map(|ij| e[ij]).collect();
-        Discrete { states: n, transition }
-    }
-
-    pub fn is_finite(&self) -> bool {
-        self.transition.iter().all(|x| x.is_finite())
+        let slope = (0..n).flat_map(|i| (0..m).map(move |j| (i, n + m + j))).map(|ij| e[ij] * h).collect();
+        Discrete { states: n, transition, slope }
     }
 
     /// `Φ` and `Γ` as matrices, for analysis.
@@ -37,11 +40,21 @@ impl Discrete {
         (t.columns(0, n).into_owned(), t.columns(n, width - n).into_owned())
     }
 
-    /// Writes `Φ x + Γ u` into `next`, where `xu = [x, u]`.
-    pub fn step(&self, xu: &[f64], next: &mut [f64]) {
+    /// `S` as a matrix, for analysis.
+    pub fn slope_matrix(&self) -> DMatrix<f64> {
+        DMatrix::from_row_slice(self.states, self.slope.len() / self.states, &self.slope)
+    }
+
+    /// Writes `Φ x + Γ u` into `next`, where `xu = [x, u]`, plus `S u̇` when inputs have slopes.
+    pub fn step(&self, xu: &[f64], slopes: Option<&[f64]>, next: &mut [f64]) {
         let width = xu.len();
         for (row, out) in self.transition.chunks_exact(width).zip(next.iter_mut()) {
             *out = dot(row, xu);
+        }
+        if let Some(du) = slopes {
+            for (row, out) in self.slope.chunks_exact(du.len()).zip(next.iter_mut()) {
+                *out += dot(row, du);
+            }
         }
     }
 }

@@ -7,8 +7,8 @@ use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 
 use crate::fmi2::{CAPABILITIES, LOG_CATEGORIES};
-use crate::spec::{Causality, Initial, Spec, Variability};
-use crate::structure::{initial_dependencies, output_dependencies};
+use crate::spec::{Causality, Initial, Spec, Variability, Variable};
+use crate::structure::{Kind, Rows, initial_dependencies, linear_dependencies};
 
 pub const DEFAULT_START_TIME: f64 = 0.0;
 pub const DEFAULT_STOP_TIME: f64 = 10.0;
@@ -24,6 +24,7 @@ fn causality(c: Causality) -> &'static str {
         Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 
@@ -72,6 +73,20 @@ fn write(w: &mut Writer<Vec<u8>>, spec: &'static Spec) -> std::io::Result<()> {
         .write_inner_content(|w| {
             let c = &CAPABILITIES;
             let max_order = c.max_output_derivative_order.to_string();
+            if c.model_exchange {
+                w.create_element("ModelExchange")
+                    .with_attributes([
+                        ("modelIdentifier", spec.def.name),
+                        ("needsExecutionTool", "false"),
+                        ("completedIntegratorStepNotNeeded", "true"),
+                        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                        ("canNotUseMemoryManagementFunctions", "true"),
+                        ("canGetAndSetFMUstate", flag(c.can_get_and_set_fmu_state)),
+                        ("canSerializeFMUstate", flag(c.can_serialize_fmu_state)),
+                        ("providesDirectionalDerivative", flag(c.provides_directional_derivative)),
+                    ])
+                    .write_empty()?;
+            }
             w.create_element("CoSimulation")
                 .with_attributes([
                     ("modelIdentifier", spec.def.name),
@@ -147,10 +162,12 @@ fn write_variables(w: &mut Writer<Vec<u8>>, spec: &Spec) -> std::io::Result<()> 
             }
             let start = v.start.map(|s| s.to_string());
             let min = v.min.map(|m| m.to_string());
+            let derivative = v.derivative.map(|d| (d + 1).to_string());
             w.create_element("ScalarVariable").with_attributes(attributes).write_inner_content(|w| {
                 let mut real = vec![("unit", v.unit.name())];
                 real.extend(start.as_deref().map(|s| ("start", s)));
                 real.extend(min.as_deref().map(|m| ("min", m)));
+                real.extend(derivative.as_deref().map(|d| ("derivative", d)));
                 w.create_element("Real").with_attributes(real).write_empty()?;
                 Ok(())
             })?;
@@ -160,23 +177,33 @@ fn write_variables(w: &mut Writer<Vec<u8>>, spec: &Spec) -> std::io::Result<()> 
     Ok(())
 }
 
+/// `<Unknown>` elements for the variables that satisfy `selected`, with their dependencies.
+fn write_unknowns(
+    w: &mut Writer<Vec<u8>>,
+    spec: &Spec,
+    selected: impl Fn(&Variable) -> bool,
+    dependencies: &[Vec<(usize, Kind)>],
+) -> std::io::Result<()> {
+    let variables = spec.variables.iter().enumerate().filter(|(_, v)| selected(v));
+    for ((index, _), deps) in variables.zip(dependencies) {
+        let list = indices(deps.iter().map(|&(v, _)| v));
+        let kinds = deps.iter().map(|(_, k)| k.name()).collect::<Vec<_>>().join(" ");
+        let index = (index + 1).to_string();
+        let mut attributes = vec![("index", index.as_str()), ("dependencies", list.as_str())];
+        if !deps.is_empty() {
+            attributes.push(("dependenciesKind", kinds.as_str()));
+        }
+        w.create_element("Unknown").with_attributes(attributes).write_empty()?;
+    }
+    Ok(())
+}
+
 fn write_structure(w: &mut Writer<Vec<u8>>, spec: &'static Spec) -> std::io::Result<()> {
-    let outputs = output_dependencies(spec);
-    let output_variables = spec.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output);
+    let outputs = linear_dependencies(spec, Rows::Outputs);
+    let derivatives = linear_dependencies(spec, Rows::Derivatives);
     w.create_element("ModelStructure").write_inner_content(|w| {
-        w.create_element("Outputs").write_inner_content(|w| {
-            for ((index, _), deps) in output_variables.zip(&outputs) {
-                let list = indices(deps.iter().map(|&(v, _)| v));
-                let kinds = deps.iter().map(|(_, k)| k.name()).collect::<Vec<_>>().join(" ");
-                let index = (index + 1).to_string();
-                let mut attributes = vec![("index", index.as_str()), ("dependencies", list.as_str())];
-                if !deps.is_empty() {
-                    attributes.push(("dependenciesKind", kinds.as_str()));
-                }
-                w.create_element("Unknown").with_attributes(attributes).write_empty()?;
-            }
-            Ok(())
-        })?;
+        w.create_element("Outputs").write_inner_content(|w| write_unknowns(w, spec, |v| v.causality == Causality::Output, &outputs))?;
+        w.create_element("Derivatives").write_inner_content(|w| write_unknowns(w, spec, |v| v.derivative.is_some(), &derivatives))?;
         w.create_element("InitialUnknowns").write_inner_content(|w| {
             for (variable, deps) in initial_dependencies(spec) {
                 let index = (variable + 1).to_string();

@@ -68,6 +68,7 @@ pub enum Causality {
     CalculatedParameter,
     Input,
     Output,
+    Local,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -94,6 +95,8 @@ pub enum Role {
     Output(usize),
     ModalOmega(usize),
     ModalZeta(usize),
+    /// Time derivative of state `x[j]`, `der(...)` for Model Exchange.
+    Derivative(usize),
 }
 
 /// One FMI ScalarVariable (all of ours are Real); its value reference is its index.
@@ -108,6 +111,8 @@ pub struct Variable {
     pub start: Option<f64>,
     pub min: Option<f64>,
     pub role: Role,
+    /// Index of the variable this one is the time derivative of.
+    pub derivative: Option<usize>,
 }
 
 /// A model with everything the FMU and the tools need derived from its definition.
@@ -163,6 +168,24 @@ impl Spec {
         let positions: Vec<f64> = self.road_positions.iter().map(|p| p.value(parameters)).collect();
         let foremost = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         positions.iter().map(|p| (foremost - p) / speed).collect()
+    }
+
+    /// The variable that holds state `x[j]`: the displacement or velocity output.
+    pub fn state_variable(&self, j: usize) -> usize {
+        state_variable(self.dof(), &self.outputs, &self.variables, j)
+    }
+
+    /// The state a variable holds, if it holds one.
+    pub fn state_of_variable(&self, v: usize) -> Option<usize> {
+        let n = self.dof();
+        match self.variables.get(v)?.role {
+            Role::Output(o) => match self.outputs[o].quantity {
+                Quantity::Displacement(i) => Some(i),
+                Quantity::Velocity(i) => Some(n + i),
+                _ => None,
+            },
+            _ => None,
+        }
     }
 
     pub fn defaults(&self) -> Vec<f64> {
@@ -360,6 +383,7 @@ fn variables(spec: &Spec) -> Vec<Variable> {
             start: Some(p.default),
             min: Some(0.0),
             role: Role::Parameter(i),
+            derivative: None,
         });
     }
     for (i, (name, unit)) in spec.states.iter().enumerate() {
@@ -373,6 +397,7 @@ fn variables(spec: &Spec) -> Vec<Variable> {
             start: Some(0.0),
             min: None,
             role: Role::Start(i),
+            derivative: None,
         });
     }
     for (i, (name, unit)) in spec.inputs.iter().enumerate() {
@@ -392,6 +417,7 @@ fn variables(spec: &Spec) -> Vec<Variable> {
             start: Some(0.0),
             min: None,
             role: Role::Input(i),
+            derivative: None,
         });
     }
     for (i, o) in spec.outputs.iter().enumerate() {
@@ -405,6 +431,7 @@ fn variables(spec: &Spec) -> Vec<Variable> {
             start: None,
             min: None,
             role: Role::Output(i),
+            derivative: None,
         });
     }
     let n = spec.dof();
@@ -419,6 +446,7 @@ fn variables(spec: &Spec) -> Vec<Variable> {
             start: None,
             min: None,
             role: Role::ModalOmega(k),
+            derivative: None,
         });
     }
     for k in 0..n {
@@ -435,9 +463,35 @@ fn variables(spec: &Spec) -> Vec<Variable> {
             start: None,
             min: None,
             role: Role::ModalZeta(k),
+            derivative: None,
+        });
+    }
+    // Model Exchange: der(...) of every state, after everything else so that the value
+    // references of the Co-Simulation interface stay as they were.
+    let derivative_units = coordinate_quantities(spec.def, 1..3);
+    let states: Vec<usize> = (0..spec.states.len()).map(|j| state_variable(n, &spec.outputs, &vars, j)).collect();
+    for (j, (name, _)) in spec.states.iter().enumerate() {
+        vars.push(Variable {
+            name: format!("der({name})"),
+            description: format!("Time derivative of {name}"),
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            unit: derivative_units[j].1,
+            start: None,
+            min: None,
+            role: Role::Derivative(j),
+            derivative: Some(states[j]),
         });
     }
     vars
+}
+
+/// Index of the variable that holds state `x[j]` of a model with `n` degrees of freedom.
+fn state_variable(n: usize, outputs: &[Output], variables: &[Variable], j: usize) -> usize {
+    let quantity = if j < n { Quantity::Displacement(j) } else { Quantity::Velocity(j - n) };
+    let output = outputs.iter().position(|o| o.quantity == quantity).expect("every state is an output");
+    variables.iter().position(|v| v.role == Role::Output(output)).expect("every output is a variable")
 }
 
 /// A GUID that changes exactly when the interface does: a name-based UUID of every
@@ -446,13 +500,14 @@ fn guid(spec: &Spec) -> String {
     let mut text = format!("fmi2|{}", spec.def.name);
     for (vr, v) in spec.variables.iter().enumerate() {
         text += &format!(
-            "\n{}|{vr}|{:?}|{:?}|{:?}|{}|{:?}",
+            "\n{}|{vr}|{:?}|{:?}|{:?}|{}|{:?}|{:?}",
             v.name,
             v.causality,
             v.variability,
             v.initial,
             v.unit.name(),
-            v.start
+            v.start,
+            v.derivative
         );
     }
     format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, text.as_bytes()))

@@ -34,28 +34,47 @@ fn generic_parameters(spec: &Spec, set: usize) -> Vec<f64> {
     (0..spec.parameters.len()).map(|i| generic(i, set)).collect()
 }
 
-/// Direct dependencies of every output on the inputs: `(variable index, kind)` per output.
-pub fn output_dependencies(spec: &'static Spec) -> Vec<Vec<(usize, Kind)>> {
-    let mut first = Simulator::new(spec);
-    let mut second = Simulator::new(spec);
-    set_all_parameters(&mut first, &generic_parameters(spec, 0));
-    set_all_parameters(&mut second, &generic_parameters(spec, 1));
-    let (d1, d2) = (first.state_space().d.clone(), second.state_space().d.clone());
-    (0..spec.outputs.len())
-        .map(|o| {
-            (0..spec.inputs.len())
-                .filter(|&u| d1[(o, u)] != 0.0)
-                .map(|u| {
-                    let kind = if d1[(o, u)] == d2[(o, u)] { Kind::Constant } else { Kind::Tunable };
-                    (input_variable(spec, u), kind)
-                })
-                .collect()
+/// Which rows of the linear model a dependency list is for.
+#[derive(Clone, Copy)]
+pub enum Rows {
+    /// Outputs, `y = C x + D u`.
+    Outputs,
+    /// State derivatives, `ẋ = A x + B u`.
+    Derivatives,
+}
+
+/// Dependencies of every output or state derivative on the continuous states and inputs, as
+/// `(variable index, kind)` in ascending variable order.
+pub fn linear_dependencies(spec: &'static Spec, rows: Rows) -> Vec<Vec<(usize, Kind)>> {
+    let matrix = |set: usize| {
+        let mut sim = Simulator::new(spec);
+        set_all_parameters(&mut sim, &generic_parameters(spec, set));
+        let ss = sim.state_space();
+        let (left, right) = match rows {
+            Rows::Outputs => (&ss.c, &ss.d),
+            Rows::Derivatives => (&ss.a, &ss.b),
+        };
+        let mut m = left.clone().resize_horizontally(left.ncols() + right.ncols(), 0.0);
+        m.columns_mut(left.ncols(), right.ncols()).copy_from(right);
+        m
+    };
+    let (first, second) = (matrix(0), matrix(1));
+    let states = spec.states.len();
+    let variable = |z: usize| if z < states { spec.state_variable(z) } else { input_variable(spec, z - states) };
+    (0..first.nrows())
+        .map(|r| {
+            let mut deps: Vec<(usize, Kind)> = (0..first.ncols())
+                .filter(|&z| first[(r, z)] != 0.0)
+                .map(|z| (variable(z), if first[(r, z)] == second[(r, z)] { Kind::Constant } else { Kind::Tunable }))
+                .collect();
+            deps.sort_by_key(|d| d.0);
+            deps
         })
         .collect()
 }
 
-/// The knowns each initial unknown (outputs and calculated parameters, in variable order)
-/// depends on: parameters, start values and inputs, as variable indices.
+/// The knowns each initial unknown (outputs, calculated parameters and state derivatives, in
+/// variable order) depends on: parameters, start values and inputs, as variable indices.
 pub fn initial_dependencies(spec: &'static Spec) -> Vec<(usize, Vec<usize>)> {
     let knowns: Vec<usize> = (0..spec.variables.len())
         .filter(|&v| matches!(spec.variables[v].causality, Causality::Parameter | Causality::Input))
@@ -107,6 +126,7 @@ fn initial_unknowns(spec: &'static Spec, knowns: &[usize], values: &[f64]) -> Ve
                 Role::Output(i) => sim.output(i),
                 Role::ModalOmega(k) => sim.modes().omega[k],
                 Role::ModalZeta(k) => sim.modes().zeta[k],
+                Role::Derivative(j) => sim.state_derivative(j),
                 _ => return None,
             };
             Some((v, value))

@@ -1,6 +1,7 @@
-//! The matrix-exponential discretization against references computed independently here: a
-//! Taylor series for short steps, Richardson-checked RK4 on the augmented system for long ones,
-//! and the closed-form free vibration of the one-degree-of-freedom quarter car.
+//! The matrix-exponential discretization (held and linearly moving inputs) against references
+//! computed independently here: a Taylor series for short steps, Richardson-checked RK4 on the
+//! augmented system for long ones, the closed-form free vibration of the one-degree-of-freedom
+//! quarter car, and its closed-form response to a ramp.
 
 use nalgebra::DMatrix;
 use ridefmu::engine::Discrete;
@@ -42,17 +43,27 @@ fn random_parameters(spec: &Spec, rng: &mut Lcg) -> Vec<f64> {
         .collect()
 }
 
-/// The augmented matrix `[[A, B], [0, 0]]` whose exponential holds `Φ` and `Γ`.
+/// The generator of `[x, u, u̇]` under `ẋ = A x + B u`, `d/dt u = u̇`, `d/dt u̇ = 0`: its
+/// exponential holds `Φ`, `Γ` and the slope response `S`, computed here independently.
 fn augmented(ss: &StateSpace) -> DMatrix<f64> {
     let (n, m) = (ss.a.nrows(), ss.b.ncols());
-    let mut g = DMatrix::zeros(n + m, n + m);
+    let mut g = DMatrix::zeros(n + 2 * m, n + 2 * m);
     g.view_mut((0, 0), (n, n)).copy_from(&ss.a);
     g.view_mut((0, n), (n, m)).copy_from(&ss.b);
+    g.view_mut((n, n + m), (m, m)).fill_with_identity();
     g
 }
 
-fn split(e: &DMatrix<f64>, n: usize) -> (DMatrix<f64>, DMatrix<f64>) {
-    (e.view((0, 0), (n, n)).into_owned(), e.view((0, n), (n, e.ncols() - n)).into_owned())
+/// `Φ`, `Γ` and `S` out of the exponential of [`augmented`].
+fn split(e: &DMatrix<f64>, n: usize, m: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    (e.view((0, 0), (n, n)).into_owned(), e.view((0, n), (n, m)).into_owned(), e.view((0, n + m), (n, m)).into_owned())
+}
+
+fn max_error(exact: &Discrete, phi: &DMatrix<f64>, gamma: &DMatrix<f64>, slope: &DMatrix<f64>) -> (f64, f64) {
+    let (p, g) = exact.matrices();
+    let s = exact.slope_matrix();
+    let err = (&p - phi).amax().max((&g - gamma).amax()).max((&s - slope).amax());
+    (err, phi.amax().max(gamma.amax()).max(slope.amax()))
 }
 
 fn taylor(g: &DMatrix<f64>, h: f64, terms: usize) -> DMatrix<f64> {
@@ -93,11 +104,9 @@ fn short_steps_match_a_taylor_series() {
             let g = augmented(&ss);
             // Keep ‖G h‖ ≤ 0.5 so that 40 terms leave a remainder far below roundoff.
             let h = 0.5 / spectral_bound(&g);
-            let (phi, gamma) = split(&taylor(&g, h, 40), ss.a.nrows());
-            let (exp_phi, exp_gamma) = Discrete::zero_order_hold(&ss.a, &ss.b, h).matrices();
-            let tol = 1e-14 * 40.0;
-            assert!((&exp_phi - &phi).amax() <= tol * phi.amax(), "{}: Φ differs", spec.def.name);
-            assert!((&exp_gamma - &gamma).amax() <= tol * gamma.amax(), "{}: Γ differs", spec.def.name);
+            let (phi, gamma, slope) = split(&taylor(&g, h, 40), ss.a.nrows(), ss.b.ncols());
+            let (err, scale) = max_error(&Discrete::new(&ss.a, &ss.b, h), &phi, &gamma, &slope);
+            assert!(err <= 1e-14 * 40.0 * scale, "{}: Φ, Γ or S differs by {err:e}", spec.def.name);
         }
     }
 }
@@ -116,12 +125,10 @@ fn long_steps_match_fine_rk4() {
             let fine = rk4(&g, h, 2 * n);
             // Richardson: the error of the fine solution is about |fine - coarse| / 15.
             let estimate = (&fine - &coarse).amax() / 15.0;
-            let scale = fine.amax();
-            let exact = Discrete::zero_order_hold(&ss.a, &ss.b, h);
-            let (phi, gamma) = exact.matrices();
-            let (rk_phi, rk_gamma) = split(&fine, ss.a.nrows());
-            let tol = 4.0 * estimate + 1e-12 * scale;
-            let err = (&phi - &rk_phi).amax().max((&gamma - &rk_gamma).amax());
+            let (phi, gamma, slope) = split(&fine, ss.a.nrows(), ss.b.ncols());
+            let (err, scale) = max_error(&Discrete::new(&ss.a, &ss.b, h), &phi, &gamma, &slope);
+            // Truncation (Richardson) plus the roundoff of 2n sub-steps, a few ulp each.
+            let tol = 4.0 * estimate + (2 * n) as f64 * 4.0 * f64::EPSILON * scale;
             assert!(err <= tol, "{} h={h}: |exp - RK4| = {err:e} > {tol:e}", spec.def.name);
         }
     }
@@ -181,5 +188,38 @@ fn variable_steps_compose_like_one_step() {
             assert!((a - b).abs() <= 1e-12 * scale, "{}: {a} vs {b}", spec.def.name);
         }
         assert!((whole.time() - parts.time()).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn a_ramp_input_is_followed_exactly() {
+    // m ẍ + c ẋ + k x = k r + c ṙ with the road r = s t: the particular solution is
+    // x = s t (the car follows the road, the damper carries no force), and from rest the error
+    // e = x - s t solves m ë + c ė + k e = 0 with e(0) = 0, ė(0) = -s.
+    let spec = Spec::find("QuarterCar1DOF").unwrap();
+    let mut sim = Simulator::new(spec);
+    let (m, k, c) = (271.25, 10000.0, 500.0);
+    sim.set_parameters(&[(spec.parameter("suspension.damping").unwrap(), c), (spec.parameter("rayleigh.beta").unwrap(), 0.0)]).unwrap();
+    let slope = 0.02;
+    let (omega, zeta) = ((k / m as f64).sqrt(), c / (2.0 * (k * m as f64).sqrt()));
+    let omega_d = omega * (1.0 - zeta * zeta).sqrt();
+    let body_z = spec.outputs.iter().position(|o| o.name == "body.z").unwrap();
+    let h = 0.037;
+    for step in 1..=300 {
+        let t0 = (step - 1) as f64 * h;
+        // Each step: the road elevation at its start and its slope over it (road.z, road.v).
+        sim.set_input(0, slope * t0).unwrap();
+        sim.set_input(1, slope).unwrap();
+        sim.set_input_slope(0, slope).unwrap();
+        sim.step(h).unwrap();
+        let t = step as f64 * h;
+        let e = -slope / omega_d * (-zeta * omega * t).exp() * (omega_d * t).sin();
+        let exact = slope * t + e;
+        // As in the free vibration: about 4 ulp per step, of the largest value involved.
+        let tol = 4.0 * f64::EPSILON * (slope * t).max(1e-3) * (step as f64 + 4.0);
+        assert!((sim.output(body_z) - exact).abs() <= tol, "t={t}: {} vs {exact}", sim.output(body_z));
+        // The slope is spent: the input stands at its value at the new time.
+        assert_eq!(sim.input_slope(0), 0.0);
+        assert!((sim.input(0) - slope * t).abs() <= 1e-15 * t);
     }
 }

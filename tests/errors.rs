@@ -222,17 +222,19 @@ fn instantiate_refuses_wrong_guid_type_name_and_callbacks() {
     let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     assert!(instantiate("wrong-guid", sys::fmi2Type_fmi2CoSimulation, &wrong, &*callbacks).is_null());
     assert!(last_message("wrong-guid").contains("fmuGUID {00000000-0000-0000-0000-000000000000} matches none"));
-    assert!(instantiate("wrong-type", sys::fmi2Type_fmi2ModelExchange, &guid, &*callbacks).is_null());
-    assert!(last_message("wrong-type").contains("fmuType 0 is not supported"));
+    assert!(instantiate("wrong-type", 7, &guid, &*callbacks).is_null());
+    assert!(last_message("wrong-type").contains("fmuType 7 is neither Model Exchange (0) nor Co-Simulation (1)"));
     assert!(instantiate("", sys::fmi2Type_fmi2CoSimulation, &guid, &*callbacks).is_null());
     assert!(last_message("").contains("instance name is NULL or empty"));
     assert!(instantiate("no-callbacks", sys::fmi2Type_fmi2CoSimulation, &guid, std::ptr::null()).is_null());
     let no_logger = sys::fmi2CallbackFunctions { logger: None, ..*callbacks };
     assert!(instantiate("no-logger", sys::fmi2Type_fmi2CoSimulation, &guid, &no_logger).is_null());
-    // The right arguments still work after all of that.
-    let c = instantiate("right", sys::fmi2Type_fmi2CoSimulation, &guid, &*callbacks);
-    assert!(!c.is_null());
-    unsafe { lib.fmi2FreeInstance(c) };
+    // The right arguments still work after all of that, for either interface.
+    for kind in [sys::fmi2Type_fmi2CoSimulation, sys::fmi2Type_fmi2ModelExchange] {
+        let c = instantiate("right", kind, &guid, &*callbacks);
+        assert!(!c.is_null());
+        unsafe { lib.fmi2FreeInstance(c) };
+    }
     unsafe { lib.fmi2FreeInstance(std::ptr::null_mut()) };
 }
 
@@ -259,7 +261,7 @@ fn debug_logging_rejects_unknown_categories_and_percent_signs_arrive_intact() {
 }
 
 #[test]
-fn other_variable_types_and_missing_capabilities_are_errors() {
+fn other_variable_types_and_unsupported_derivative_orders_are_errors() {
     let (a, b) = twins("QuarterCar2DOF", "capabilities");
     let vr = [0u32];
     let mut int = [0i32];
@@ -268,12 +270,21 @@ fn other_variable_types_and_missing_capabilities_are_errors() {
     assert_eq!(unsafe { a.lib.fmi2SetBoolean(a.c, vr.as_ptr(), 1, int.as_ptr()) }, ERROR);
     assert_logged(&a.name, &["fmi2SetBoolean", "only Real variables"]);
     assert_eq!(unsafe { a.lib.fmi2GetString(a.c, vr.as_ptr(), 0, std::ptr::null_mut()) }, OK);
-    let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { a.lib.fmi2GetFMUstate(a.c, &mut state) }, ERROR);
-    assert_logged(&a.name, &["fmi2GetFMUstate", "canGetAndSetFMUstate=\"false\""]);
-    let order = [1];
-    assert_eq!(unsafe { a.lib.fmi2SetRealInputDerivatives(a.c, vr.as_ptr(), 1, order.as_ptr(), [1.0].as_ptr()) }, ERROR);
-    assert_logged(&a.name, &["canInterpolateInputs"]);
+    let road = [a.vr("road.z")];
+    for (order, why) in [(2, "order 2"), (0, "order 0"), (-1, "order -1")] {
+        assert_eq!(unsafe { a.lib.fmi2SetRealInputDerivatives(a.c, road.as_ptr(), 1, [order].as_ptr(), [1.0].as_ptr()) }, ERROR);
+        assert_logged(&a.name, &["fmi2SetRealInputDerivatives", why, "first derivatives (order 1) only"]);
+    }
+    assert_eq!(unsafe { a.lib.fmi2SetRealInputDerivatives(a.c, vr.as_ptr(), 1, [1].as_ptr(), [1.0].as_ptr()) }, ERROR);
+    assert_logged(&a.name, &["body.mass", "not an input"]);
+    assert_eq!(unsafe { a.lib.fmi2SetRealInputDerivatives(a.c, road.as_ptr(), 1, [1].as_ptr(), [f64::NAN].as_ptr()) }, ERROR);
+    assert_logged(&a.name, &["road.z", "NaN", "not finite"]);
+    let body = [a.vr("body.z")];
+    let mut value = [0.0];
+    assert_eq!(unsafe { a.lib.fmi2GetRealOutputDerivatives(a.c, body.as_ptr(), 1, [4].as_ptr(), value.as_mut_ptr()) }, ERROR);
+    assert_logged(&a.name, &["fmi2GetRealOutputDerivatives", "order 4", "orders 1 to 3"]);
+    assert_eq!(unsafe { a.lib.fmi2GetRealOutputDerivatives(a.c, road.as_ptr(), 1, [1].as_ptr(), value.as_mut_ptr()) }, ERROR);
+    assert_logged(&a.name, &["road.z", "not an output"]);
     let mut time = 0.0;
     assert_eq!(unsafe { a.lib.fmi2GetRealStatus(a.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut time) }, OK);
     assert_eq!(time, 0.01);

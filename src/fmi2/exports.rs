@@ -6,6 +6,7 @@ use std::ffi::{CStr, c_char};
 use std::panic::catch_unwind;
 
 use super::instance::*;
+use super::saved::SavedState;
 use super::*;
 
 /// A C string argument; `None` for NULL.
@@ -46,14 +47,6 @@ unsafe fn with(
     match unsafe { Instance::from_handle(c) } {
         Some(instance) => instance.call(function, allowed, arguments, body),
         None => fmi2Error,
-    }
-}
-
-unsafe fn unsupported(c: fmi2Component, function: &str, capability: &str) -> fmi2Status {
-    unsafe {
-        with(c, function, ANY_LIVE, String::new, |_| {
-            Err(format!("not supported: this FMU declares {capability}=\"false\""))
-        })
     }
 }
 
@@ -159,7 +152,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    unsafe { with(c, "fmi2Terminate", STEPPING, String::new, Instance::terminate) }
+    unsafe { with(c, "fmi2Terminate", TERMINABLE, String::new, Instance::terminate) }
 }
 
 #[unsafe(no_mangle)]
@@ -239,60 +232,113 @@ no_variables!(fmi2GetBoolean, fmi2SetBoolean, fmi2Boolean, "Boolean");
 no_variables!(fmi2GetString, fmi2SetString, fmi2String, "String");
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2GetFMUstate", "canGetAndSetFMUstate") }
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        with(c, "fmi2GetFMUstate", ANY_LIVE, String::new, |i| {
+            let slot = out(FMUstate, "FMUstate")?;
+            let saved = i.save();
+            if slot.is_null() {
+                *slot = Box::into_raw(Box::new(saved)).cast();
+            } else {
+                // The standard lets the master pass a state to overwrite.
+                *SavedState::from_handle(*slot)? = saved;
+            }
+            Ok(fmi2OK)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2SetFMUstate", "canGetAndSetFMUstate") }
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    unsafe { with(c, "fmi2SetFMUstate", ANY_LIVE, String::new, |i| i.restore(SavedState::from_handle(FMUstate)?)) }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2FreeFMUstate", "canGetAndSetFMUstate") }
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        with(c, "fmi2FreeFMUstate", ANY_LIVE, String::new, |_| {
+            let slot = out(FMUstate, "FMUstate")?;
+            if !slot.is_null() {
+                SavedState::free(*slot)?;
+                *slot = std::ptr::null_mut();
+            }
+            Ok(fmi2OK)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: fmi2Component,
-    _FMUstate: fmi2FMUstate,
-    _size: *mut usize,
-) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2SerializedFMUstateSize", "canSerializeFMUstate") }
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    unsafe {
+        with(c, "fmi2SerializedFMUstateSize", ANY_LIVE, String::new, |_| {
+            let size = out(size, "size")?;
+            *size = SavedState::from_handle(FMUstate)?.serialize().len();
+            Ok(fmi2OK)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
-    _FMUstate: fmi2FMUstate,
-    _serializedState: *mut fmi2Byte,
-    _size: usize,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
 ) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2SerializeFMUstate", "canSerializeFMUstate") }
+    unsafe {
+        with(c, "fmi2SerializeFMUstate", ANY_LIVE, || format!("size={size}"), |_| {
+            let bytes = SavedState::from_handle(FMUstate)?.serialize();
+            if size < bytes.len() {
+                return Err(format!("size = {size} is too small: the state takes {} bytes (fmi2SerializedFMUstateSize)", bytes.len()));
+            }
+            let buffer = array_mut(serializedState.cast::<u8>(), bytes.len(), "serializedState")?;
+            buffer.copy_from_slice(&bytes);
+            Ok(fmi2OK)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
-    _serializedState: *const fmi2Byte,
-    _size: usize,
-    _FMUstate: *mut fmi2FMUstate,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2DeSerializeFMUstate", "canSerializeFMUstate") }
+    unsafe {
+        with(c, "fmi2DeSerializeFMUstate", ANY_LIVE, || format!("size={size}"), |i| {
+            let bytes = array(serializedState.cast::<u8>(), size, "serializedState")?;
+            let slot = out(FMUstate, "FMUstate")?;
+            let saved = i.deserialize(bytes)?;
+            if slot.is_null() {
+                *slot = Box::into_raw(Box::new(saved)).cast();
+            } else {
+                *SavedState::from_handle(*slot)? = saved;
+            }
+            Ok(fmi2OK)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative") }
+    unsafe {
+        with(c, "fmi2GetDirectionalDerivative", GETTABLE, || format!("nUnknown={nUnknown}, nKnown={nKnown}"), |i| {
+            let unknowns = array(vUnknown_ref, nUnknown, "vUnknown_ref")?;
+            let knowns = array(vKnown_ref, nKnown, "vKnown_ref")?;
+            let dv_known = array(dvKnown, nKnown, "dvKnown")?;
+            let dv_unknown = array_mut(dvUnknown, nUnknown, "dvUnknown")?;
+            i.directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+        })
+    }
 }
 
 // ---- Co-Simulation functions ------------------------------------------------------------
@@ -300,23 +346,31 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs") }
+    unsafe {
+        with(c, "fmi2SetRealInputDerivatives", INPUT_DERIVATIVES, || format!("nvr={nvr}"), |i| {
+            i.set_input_derivatives(array(vr, nvr, "vr")?, array(order, nvr, "order")?, array(value, nvr, "value")?)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe { unsupported(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder") }
+    unsafe {
+        with(c, "fmi2GetRealOutputDerivatives", OUTPUT_DERIVATIVES, || format!("nvr={nvr}"), |i| {
+            i.get_output_derivatives(array(vr, nvr, "vr")?, array(order, nvr, "order")?, array_mut(value, nvr, "value")?)
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
@@ -420,5 +474,82 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
             out(value, "value")?;
             no_such_status(i, "fmi2GetStringStatus", s)
         })
+    }
+}
+
+// ---- Model Exchange functions -----------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    unsafe { with(c, "fmi2EnterEventMode", EVENT_OR_CONTINUOUS, String::new, Instance::enter_event_mode) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, fmi2eventInfo: *mut fmi2EventInfo) -> fmi2Status {
+    unsafe {
+        with(c, "fmi2NewDiscreteStates", EVENT, String::new, |_| {
+            // A purely continuous model: no discrete states, no events, nothing to iterate.
+            *out(fmi2eventInfo, "fmi2eventInfo")? = fmi2EventInfo::default();
+            Ok(fmi2OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    unsafe { with(c, "fmi2EnterContinuousTimeMode", EVENT, String::new, Instance::enter_continuous_time_mode) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        with(c, "fmi2CompletedIntegratorStep", CONTINUOUS, String::new, |_| {
+            *out(enterEventMode, "enterEventMode")? = fmi2False;
+            *out(terminateSimulation, "terminateSimulation")? = fmi2False;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    unsafe { with(c, "fmi2SetTime", EVENT_OR_CONTINUOUS, || format!("time={time}"), |i| i.set_time(time)) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    unsafe { with(c, "fmi2SetContinuousStates", CONTINUOUS, || format!("nx={nx}"), |i| i.set_continuous_states(array(x, nx, "x")?)) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
+    unsafe {
+        with(c, "fmi2GetDerivatives", MODEL_GETTABLE, || format!("nx={nx}"), |i| i.get_derivatives(array_mut(derivatives, nx, "derivatives")?))
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status {
+    unsafe {
+        with(c, "fmi2GetEventIndicators", MODEL_GETTABLE, || format!("ni={ni}"), |i| {
+            i.get_event_indicators(array_mut(eventIndicators, ni, "eventIndicators")?)
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+    unsafe { with(c, "fmi2GetContinuousStates", MODEL_GETTABLE, || format!("nx={nx}"), |i| i.get_continuous_states(array_mut(x, nx, "x")?)) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
+    unsafe {
+        with(c, "fmi2GetNominalsOfContinuousStates", NOMINALS, || format!("nx={nx}"), |i| i.get_nominals(array_mut(x_nominal, nx, "x_nominal")?))
     }
 }

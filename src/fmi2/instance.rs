@@ -3,18 +3,31 @@
 use std::ffi::{CString, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use super::saved::SavedState;
 use super::*;
 use crate::simulator::Simulator;
 use crate::spec::{Causality, Role, Spec, Variability, Variable};
 
-/// States of the FMI 2.0 Co-Simulation state machine that this synchronous FMU can be in.
-/// (It never returns `fmi2Pending` or `fmi2Discard` and a rejected call changes nothing, so
-/// stepInProgress, stepFailed, stepCanceled and error do not occur.)
+/// Which FMI interface an instance was created for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange = 0,
+    CoSimulation = 1,
+}
+
+/// States of the FMI 2.0 calling-sequence state machines that this FMU can be in. It never
+/// returns `fmi2Pending` or `fmi2Discard` from a step and a rejected call changes nothing, so
+/// stepInProgress, stepFailed, stepCanceled and error do not occur.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum State {
     Instantiated,
     InitializationMode,
+    /// Co-Simulation between steps.
     StepComplete,
+    /// Model Exchange.
+    EventMode,
+    /// Model Exchange.
+    ContinuousTimeMode,
     Terminated,
     Fatal,
 }
@@ -22,6 +35,11 @@ pub enum State {
 impl State {
     const fn bit(self) -> u8 {
         1 << self as u8
+    }
+
+    pub fn from_u8(k: u8) -> Option<State> {
+        use State::*;
+        [Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated, Fatal].get(k as usize).copied()
     }
 }
 
@@ -47,17 +65,30 @@ impl Allowed {
 
 use State::*;
 
-// The calling-sequence table of FMI 2.0 §4.2.4, restricted to the states above.
-pub const ANY_LIVE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, Terminated]);
+// The calling-sequence tables of FMI 2.0 (§3.2.3 Model Exchange, §4.2.4 Co-Simulation),
+// restricted to the states above. A state of one interface never occurs in the other, so one
+// mask serves both.
+pub const ANY_LIVE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated]);
 pub const INSTANTIATED: Allowed = Allowed::of(&[Instantiated]);
 pub const INITIALIZING: Allowed = Allowed::of(&[InitializationMode]);
+pub const GETTABLE: Allowed = Allowed::of(&[InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated]);
+pub const SETTABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode]);
+pub const TERMINABLE: Allowed = Allowed::of(&[StepComplete, EventMode, ContinuousTimeMode]);
+pub const FREEABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated, Fatal]);
 pub const STEPPING: Allowed = Allowed::of(&[StepComplete]);
-pub const GETTABLE: Allowed = Allowed::of(&[InitializationMode, StepComplete, Terminated]);
-pub const SETTABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
 pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
-pub const FREEABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, Terminated, Fatal]);
+pub const INPUT_DERIVATIVES: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
+pub const OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated]);
+pub const EVENT: Allowed = Allowed::of(&[EventMode]);
+pub const EVENT_OR_CONTINUOUS: Allowed = Allowed::of(&[EventMode, ContinuousTimeMode]);
+pub const CONTINUOUS: Allowed = Allowed::of(&[ContinuousTimeMode]);
+pub const MODEL_GETTABLE: Allowed = Allowed::of(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated]);
+pub const NOMINALS: Allowed = Allowed::of(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated]);
 
 const MAGIC: u64 = 0x7269_6465_666d_7532; // "ridefmu2"
+
+/// The highest `order` that `fmi2GetRealOutputDerivatives` serves.
+pub const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 3;
 
 /// Bit of a category in [`LOG_CATEGORIES`].
 #[derive(Clone, Copy)]
@@ -97,6 +128,7 @@ impl Logger {
 
 pub struct Instance {
     magic: u64,
+    interface: Interface,
     state: State,
     logger: Logger,
     /// Categories enabled at instantiation, restored by `fmi2Reset`.
@@ -118,6 +150,20 @@ impl Refusal {
             Some(logger) => logger.log(fmi2Error, Category::Error, &self.reason),
             None => eprintln!("{}", self.reason),
         }
+    }
+}
+
+/// The component of `[x, u]` that a known of `fmi2GetDirectionalDerivative` stands for.
+fn known_component(spec: &Spec, vr: fmi2ValueReference) -> Result<usize, String> {
+    let v = vr as usize;
+    match spec.variables.get(v).map(|var| var.role) {
+        Some(Role::Input(i)) => Ok(spec.states.len() + i),
+        Some(_) if spec.state_of_variable(v).is_some() => Ok(spec.state_of_variable(v).expect("checked")),
+        Some(_) => Err(format!(
+            "{} (vr {vr}) is not a known of a directional derivative: those are the inputs and the continuous states",
+            spec.variables[v].name
+        )),
+        None => Err(format!("value reference {vr} is unknown")),
     }
 }
 
@@ -144,11 +190,15 @@ impl Instance {
         if name.is_none_or(str::is_empty) {
             return Err(refusal("the instance name is NULL or empty".into()));
         }
-        if fmu_type != fmi2CoSimulation {
-            return Err(refusal(format!(
-                "fmuType {fmu_type} is not supported: this FMU implements Co-Simulation (fmuType {fmi2CoSimulation}) only"
-            )));
-        }
+        let interface = match fmu_type {
+            fmi2ModelExchange => Interface::ModelExchange,
+            fmi2CoSimulation => Interface::CoSimulation,
+            other => {
+                return Err(refusal(format!(
+                    "fmuType {other} is neither Model Exchange ({fmi2ModelExchange}) nor Co-Simulation ({fmi2CoSimulation})"
+                )));
+            }
+        };
         let Some(spec) = guid.and_then(Spec::by_guid) else {
             let known: Vec<String> = Spec::all().iter().map(|s| format!("{} {}", s.def.name, s.guid)).collect();
             return Err(refusal(format!(
@@ -159,6 +209,7 @@ impl Instance {
         };
         Ok(Box::new(Instance {
             magic: MAGIC,
+            interface,
             state: Instantiated,
             logger,
             initial_logging: enabled,
@@ -192,6 +243,10 @@ impl Instance {
         self.logger.log(status, category, message);
     }
 
+    fn spec(&self) -> &'static Spec {
+        self.sim.spec()
+    }
+
     /// Runs one FMI function: logs the call, checks the calling sequence, runs `body`, and
     /// turns its error into a logged `fmi2Error` and a panic into `fmi2Fatal`.
     pub fn call(
@@ -206,7 +261,10 @@ impl Instance {
                 self.log(fmi2OK, Category::Calls, &format!("{function}({})", arguments()));
             }
             if !allowed.contains(self.state) {
-                return Err(format!("illegal call sequence: {function} is not allowed in state {:?}", self.state));
+                return Err(format!(
+                    "illegal call sequence: {function} is not allowed in state {:?} of a {:?} instance",
+                    self.state, self.interface
+                ));
             }
             body(self)
         }));
@@ -273,7 +331,10 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<fmi2Status, String> {
-        self.state = StepComplete;
+        self.state = match self.interface {
+            Interface::CoSimulation => StepComplete,
+            Interface::ModelExchange => EventMode,
+        };
         Ok(fmi2OK)
     }
 
@@ -283,7 +344,7 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Result<fmi2Status, String> {
-        self.sim = Simulator::new(self.sim.spec());
+        self.sim = Simulator::new(self.spec());
         self.stop_time = None;
         self.logger.enabled = self.initial_logging;
         self.state = Instantiated;
@@ -291,7 +352,7 @@ impl Instance {
     }
 
     fn variable(&self, vr: fmi2ValueReference) -> Result<&'static Variable, String> {
-        let variables = &self.sim.spec().variables;
+        let variables = &self.spec().variables;
         variables.get(vr as usize).ok_or_else(|| {
             format!("value reference {vr} is unknown (this model has value references 0 to {})", variables.len() - 1)
         })
@@ -299,18 +360,22 @@ impl Instance {
 
     /// Whether the variable may be set in the present state (FMI 2.0 §2.2.7).
     fn check_settable(&self, vr: fmi2ValueReference, v: &Variable) -> Result<(), String> {
-        let settable = match v.causality {
-            Causality::Output | Causality::CalculatedParameter => false,
-            Causality::Input => true,
-            Causality::Parameter => self.state != StepComplete || v.variability == Variability::Tunable,
+        let settable = match (v.causality, self.state) {
+            (Causality::Output | Causality::CalculatedParameter | Causality::Local, _) => false,
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Instantiated | InitializationMode) => true,
+            (Causality::Parameter, StepComplete | EventMode) => v.variability == Variability::Tunable,
+            (Causality::Parameter, _) => false,
         };
         if settable {
             return Ok(());
         }
-        let why = match v.causality {
-            Causality::Output => "it is an output",
-            Causality::CalculatedParameter => "it is a calculated parameter",
-            _ => "it is a fixed parameter, settable only before fmi2ExitInitializationMode",
+        let why = match (v.causality, v.variability) {
+            (Causality::Output, _) => "it is an output",
+            (Causality::CalculatedParameter, _) => "it is a calculated parameter",
+            (Causality::Local, _) => "it is computed by the model",
+            (_, Variability::Fixed) => "it is a fixed parameter, settable only before fmi2ExitInitializationMode",
+            _ => "in continuous-time mode only inputs can be set",
         };
         Err(format!("{} (vr {vr}) cannot be set in state {:?}: {why}", v.name, self.state))
     }
@@ -324,6 +389,7 @@ impl Instance {
                 Role::Output(i) => self.sim.output(i),
                 Role::ModalOmega(k) => self.sim.modes().omega[k],
                 Role::ModalZeta(k) => self.sim.modes().zeta[k],
+                Role::Derivative(j) => self.sim.state_derivative(j),
             };
         }
         Ok(fmi2OK)
@@ -363,6 +429,8 @@ impl Instance {
         }
     }
 
+    // ---- Co-Simulation ----------------------------------------------------------------
+
     pub fn do_step(&mut self, current: f64, h: f64) -> Result<fmi2Status, String> {
         let time = self.sim.time();
         if !(h.is_finite() && h > 0.0) {
@@ -387,5 +455,164 @@ impl Instance {
 
     pub fn time(&self) -> f64 {
         self.sim.time()
+    }
+
+    /// First derivatives of inputs over the coming step; all or none are set.
+    pub fn set_input_derivatives(&mut self, vrs: &[fmi2ValueReference], orders: &[fmi2Integer], values: &[f64]) -> Result<fmi2Status, String> {
+        let mut slopes = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.variable(vr)?;
+            let Role::Input(i) = v.role else {
+                return Err(format!("{} (vr {vr}) is not an input", v.name));
+            };
+            if order != 1 {
+                return Err(format!(
+                    "order {order} for {}: this FMU interpolates inputs linearly and takes first derivatives (order 1) only",
+                    v.name
+                ));
+            }
+            if !value.is_finite() {
+                return Err(format!("the derivative of {} (vr {vr}) = {value} is not finite", v.name));
+            }
+            slopes.push((i, value));
+        }
+        for (i, value) in slopes {
+            self.sim.set_input_slope(i, value)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    pub fn get_output_derivatives(&mut self, vrs: &[fmi2ValueReference], orders: &[fmi2Integer], values: &mut [f64]) -> Result<fmi2Status, String> {
+        for ((&vr, &order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.variable(vr)?;
+            let Role::Output(o) = v.role else {
+                return Err(format!("{} (vr {vr}) is not an output", v.name));
+            };
+            if !(1..=MAX_OUTPUT_DERIVATIVE_ORDER as fmi2Integer).contains(&order) {
+                return Err(format!("order {order} for {}: orders 1 to {MAX_OUTPUT_DERIVATIVE_ORDER} are provided", v.name));
+            }
+            *value = self.sim.output_derivative(o, order as u32);
+        }
+        Ok(fmi2OK)
+    }
+
+    // ---- Directional derivatives ------------------------------------------------------
+
+    /// `dv_unknown = J dv_known` with `J` the exact partials of outputs (`[C | D]`) and state
+    /// derivatives (`[A | B]`) with respect to states and inputs.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[fmi2ValueReference],
+        knowns: &[fmi2ValueReference],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<fmi2Status, String> {
+        let spec = self.spec();
+        let components = knowns.iter().map(|&vr| known_component(spec, vr)).collect::<Result<Vec<_>, _>>()?;
+        if let Some(v) = dv_known.iter().find(|v| !v.is_finite()) {
+            return Err(format!("a seed value {v} is not finite"));
+        }
+        let mut rows = Vec::with_capacity(unknowns.len());
+        for &vr in unknowns {
+            let v = self.variable(vr)?;
+            rows.push(match v.role {
+                Role::Output(o) => (true, o),
+                Role::Derivative(j) => (false, j),
+                _ => return Err(format!("{} (vr {vr}) is not an unknown of a directional derivative: those are outputs and state derivatives", v.name)),
+            });
+        }
+        let ss = self.sim.state_space();
+        let n = ss.a.nrows();
+        let entry = |output: bool, row: usize, z: usize| match (output, z < n) {
+            (true, true) => ss.c[(row, z)],
+            (true, false) => ss.d[(row, z - n)],
+            (false, true) => ss.a[(row, z)],
+            (false, false) => ss.b[(row, z - n)],
+        };
+        for ((output, row), out) in rows.into_iter().zip(dv_unknown) {
+            *out = components.iter().zip(dv_known).map(|(&z, dv)| entry(output, row, z) * dv).sum();
+        }
+        Ok(fmi2OK)
+    }
+
+    // ---- FMU state --------------------------------------------------------------------
+
+    pub fn save(&self) -> SavedState {
+        SavedState::new(self.interface, self.state, self.stop_time, self.sim.clone())
+    }
+
+    pub fn restore(&mut self, saved: &SavedState) -> Result<fmi2Status, String> {
+        if saved.spec.guid != self.spec().guid || saved.interface != self.interface {
+            return Err(format!(
+                "the FMU state belongs to a {:?} instance of {}, this is a {:?} instance of {}",
+                saved.interface,
+                saved.spec.def.name,
+                self.interface,
+                self.spec().def.name
+            ));
+        }
+        self.sim = saved.sim.clone();
+        self.state = saved.state;
+        self.stop_time = saved.stop_time;
+        Ok(fmi2OK)
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<SavedState, String> {
+        SavedState::deserialize(bytes, self.spec(), self.interface)
+    }
+
+    // ---- Model Exchange ---------------------------------------------------------------
+
+    pub fn enter_event_mode(&mut self) -> Result<fmi2Status, String> {
+        self.state = EventMode;
+        Ok(fmi2OK)
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Result<fmi2Status, String> {
+        self.state = ContinuousTimeMode;
+        Ok(fmi2OK)
+    }
+
+    pub fn set_time(&mut self, time: f64) -> Result<fmi2Status, String> {
+        if !time.is_finite() {
+            return Err(format!("time = {time} is not finite"));
+        }
+        self.sim.set_time(time);
+        Ok(fmi2OK)
+    }
+
+    fn check_states(&self, n: usize) -> Result<(), String> {
+        let expected = self.spec().states.len();
+        if n == expected { Ok(()) } else { Err(format!("nx = {n}, but the model has {expected} continuous states")) }
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<fmi2Status, String> {
+        self.check_states(x.len())?;
+        self.sim.set_state(x)?;
+        Ok(fmi2OK)
+    }
+
+    pub fn get_continuous_states(&self, x: &mut [f64]) -> Result<fmi2Status, String> {
+        self.check_states(x.len())?;
+        x.copy_from_slice(self.sim.state());
+        Ok(fmi2OK)
+    }
+
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<fmi2Status, String> {
+        self.check_states(dx.len())?;
+        for (j, d) in dx.iter_mut().enumerate() {
+            *d = self.sim.state_derivative(j);
+        }
+        Ok(fmi2OK)
+    }
+
+    pub fn get_nominals(&self, nominals: &mut [f64]) -> Result<fmi2Status, String> {
+        self.check_states(nominals.len())?;
+        nominals.fill(1.0);
+        Ok(fmi2OK)
+    }
+
+    pub fn get_event_indicators(&self, indicators: &[f64]) -> Result<fmi2Status, String> {
+        if indicators.is_empty() { Ok(fmi2OK) } else { Err(format!("ni = {}, but the model has no event indicators", indicators.len())) }
     }
 }

@@ -1,6 +1,7 @@
-//! The FMI 2.0 Co-Simulation interface, one layer for every model: instance lifecycle, the
-//! calling-sequence state machine, argument checks, logging and value references. Which car an
-//! instance simulates is decided by the GUID it is instantiated with.
+//! The FMI 2.0 interface (Co-Simulation and Model Exchange), one layer for every model:
+//! instance lifecycle, the calling-sequence state machines, argument checks, logging, value
+//! references, FMU states and derivatives. Which car an instance simulates is decided by the
+//! GUID it is instantiated with.
 //!
 //! A rejected call (wrong state, bad argument) returns `fmi2Error`, logs why, and changes
 //! nothing, so the instance stays usable. A panic never crosses `extern "C"`: it is caught,
@@ -10,6 +11,7 @@
 
 mod exports;
 mod instance;
+mod saved;
 
 pub use exports::*;
 
@@ -71,7 +73,19 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
-/// What the FMUs declare in `<CoSimulation>`; the modelDescription writer reads it from here.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}
+
+/// What the FMUs declare in `<CoSimulation>` and `<ModelExchange>`; the modelDescription writer
+/// and the documentation read it from here.
 pub struct Capabilities {
     pub can_handle_variable_communication_step_size: bool,
     pub can_interpolate_inputs: bool,
@@ -79,15 +93,17 @@ pub struct Capabilities {
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
     pub provides_directional_derivative: bool,
+    pub model_exchange: bool,
 }
 
 pub const CAPABILITIES: Capabilities = Capabilities {
     can_handle_variable_communication_step_size: true,
-    can_interpolate_inputs: false,
-    max_output_derivative_order: 0,
-    can_get_and_set_fmu_state: false,
-    can_serialize_fmu_state: false,
-    provides_directional_derivative: false,
+    can_interpolate_inputs: true,
+    max_output_derivative_order: instance::MAX_OUTPUT_DERIVATIVE_ORDER,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: true,
+    model_exchange: true,
 };
 
 /// Log categories with their descriptions, as `fmi2SetDebugLogging` accepts them. Error and
