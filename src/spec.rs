@@ -1,11 +1,28 @@
 //! Everything derived from a [`ModelDef`] once: the parameter list, the outputs, and the
 //! variable table that feeds both the FMI layer and the modelDescription writer.
 
-use std::sync::OnceLock;
+use std::sync::atomic::{AtomicPtr, Ordering};
 
 use crate::model::{Bound, Coef, Element, ElementKind, ModelDef, Motion};
 use crate::models;
 use crate::units::Unit;
+
+/// The table behind [`Spec::all`]. A `OnceLock` would never free it, and importers that load
+/// and unload the FMU for every run (fmpy does) would lose it each time.
+static SPECS: AtomicPtr<Vec<Spec>> = AtomicPtr::new(std::ptr::null_mut());
+
+/// Frees the table when the shared library is unloaded (or the process ends).
+extern "C" fn release_specs() {
+    let table = SPECS.swap(std::ptr::null_mut(), Ordering::AcqRel);
+    if !table.is_null() {
+        drop(unsafe { Box::from_raw(table) });
+    }
+}
+
+// ELF runs `.fini_array` entries on dlclose; Rust runs no destructors for statics.
+#[used]
+#[unsafe(link_section = ".fini_array")]
+static RELEASE_SPECS: extern "C" fn() = release_specs;
 
 /// A physical parameter of a model.
 #[derive(Clone, Debug)]
@@ -137,10 +154,23 @@ pub struct Spec {
 }
 
 impl Spec {
-    /// The specs of every shipped model, in [`models::ALL`] order.
+    /// The specs of every shipped model, in [`models::ALL`] order, built on first use.
     pub fn all() -> &'static [Spec] {
-        static SPECS: OnceLock<Vec<Spec>> = OnceLock::new();
-        SPECS.get_or_init(|| models::ALL.iter().map(|def| Spec::new(def)).collect())
+        let mut table = SPECS.load(Ordering::Acquire);
+        if table.is_null() {
+            let built = Box::into_raw(Box::new(models::ALL.iter().map(|def| Spec::new(def)).collect::<Vec<_>>()));
+            table = match SPECS.compare_exchange(std::ptr::null_mut(), built, Ordering::AcqRel, Ordering::Acquire) {
+                Ok(_) => built,
+                Err(first) => {
+                    // Another thread built it first.
+                    drop(unsafe { Box::from_raw(built) });
+                    first
+                }
+            };
+        }
+        // SAFETY: the table lives until the library is unloaded (see `release_specs`), after
+        // every instance has been freed.
+        unsafe { &*table }
     }
 
     pub fn find(name: &str) -> Option<&'static Spec> {

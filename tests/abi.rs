@@ -1,4 +1,4 @@
-//! Every exported function has exactly the FMI 2.0 C signature: each is assigned, at compile
+//! Every exported function (common, Co-Simulation and Model Exchange) has exactly the FMI 2.0 C signature: each is assigned, at compile
 //! time, to the function-pointer type that fmi-sys generates from the standard's headers.
 
 use std::mem::{align_of, offset_of, size_of};
@@ -46,6 +46,26 @@ same_signature! {
     fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
     fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
     fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+    fmi2EnterEventMode: fmi2EnterEventModeTYPE,
+    fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE,
+    fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE,
+    fmi2SetTime: fmi2SetTimeTYPE,
+    fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE,
+    fmi2GetDerivatives: fmi2GetDerivativesTYPE,
+    fmi2GetEventIndicators: fmi2GetEventIndicatorsTYPE,
+    fmi2GetContinuousStates: fmi2GetContinuousStatesTYPE,
+    fmi2GetNominalsOfContinuousStates: fmi2GetNominalsOfContinuousStatesTYPE,
+}
+
+/// `fmi2NewDiscreteStates` takes the event-info struct, checked like the callbacks.
+const _: unsafe extern "C" fn(sys::fmi2Component, *mut ours::fmi2EventInfo) -> sys::fmi2Status = ours::fmi2NewDiscreteStates;
+
+#[test]
+fn event_info_struct_has_the_standard_layout() {
+    assert_eq!(size_of::<ours::fmi2EventInfo>(), size_of::<sys::fmi2EventInfo>());
+    assert_eq!(align_of::<ours::fmi2EventInfo>(), align_of::<sys::fmi2EventInfo>());
+    assert_eq!(offset_of!(ours::fmi2EventInfo, nextEventTime), offset_of!(sys::fmi2EventInfo, nextEventTime));
+    assert_eq!(offset_of!(ours::fmi2EventInfo, nextEventTimeDefined), offset_of!(sys::fmi2EventInfo, nextEventTimeDefined));
 }
 
 /// `fmi2Instantiate` takes the callback struct, a nominal type of each crate: its other

@@ -12,10 +12,14 @@ use fmi_sys::fmi2 as sys;
 
 pub const MODELS: [&str; 4] = ["QuarterCar1DOF", "QuarterCar2DOF", "BicycleCar", "HalfCar"];
 
-/// The folder with every model packaged, made once per test binary by `ridefmu package`.
+/// The folder with every model packaged, made once per test binary by `ridefmu package`
+/// (or handed down by a parent test process in `RIDEFMU_TEST_FMU_DIR`).
 pub fn fmu_dir() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
+        if let Some(dir) = std::env::var_os("RIDEFMU_TEST_FMU_DIR") {
+            return PathBuf::from(dir);
+        }
         let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fmus-{}", std::process::id()));
         let output = Command::new(env!("CARGO_BIN_EXE_ridefmu"))
             .arg("package")
@@ -118,6 +122,15 @@ pub fn callbacks() -> Box<sys::fmi2CallbackFunctions> {
 impl Raw {
     /// Instantiates a Co-Simulation instance of `model` named `name`.
     pub fn new(model: &'static str, name: &str) -> Raw {
+        Raw::of_type(model, name, sys::fmi2Type_fmi2CoSimulation)
+    }
+
+    /// Instantiates a Model Exchange instance.
+    pub fn new_model_exchange(model: &'static str, name: &str) -> Raw {
+        Raw::of_type(model, name, sys::fmi2Type_fmi2ModelExchange)
+    }
+
+    fn of_type(model: &'static str, name: &str, kind: sys::fmi2Type) -> Raw {
         capture_logs();
         let lib = unsafe { sys::Fmi2Binding::new(binary(model)) }.expect("the FMU binary loads");
         let callbacks = callbacks();
@@ -126,7 +139,7 @@ impl Raw {
         let c = unsafe {
             lib.fmi2Instantiate(
                 cname.as_ptr(),
-                sys::fmi2Type_fmi2CoSimulation,
+                kind,
                 cguid.as_ptr(),
                 std::ptr::null(),
                 &*callbacks,
