@@ -68,7 +68,7 @@ figure {{ display: inline-block; margin: 0 2em 1em 0; }}
 code {{ background: #f4f4f4; padding: 0 0.2em; }}
 </style></head><body>
 <h1>{name}</h1>
-<p>{description} ({source}). FMI 2.0 Co-Simulation FMU.</p>
+<p>{description} ({source}). FMI 2.0 FMU for Co-Simulation and Model Exchange.</p>
 <h2>Equations</h2>
 <p>Coordinates <code>q = [{coords}]</code> are vertical displacements (m) and angles (rad) from static
 equilibrium, positive up, so gravity does not appear. Each element is a linear spring <code>k</code>
@@ -79,10 +79,14 @@ along <code>g</code>, with <code>c_eff = c + rayleigh.beta · k</code>. Assembly
 <code>K = Σ k g gᵀ</code>, <code>C = Σ c_eff g gᵀ + rayleigh.alpha · M</code>,
 <code>K_r = Σ k g</code> and <code>C_r = Σ c_eff g</code> over the elements on each road.</p>
 <p>In state space, <code>x = [q, q̇]</code>, <code>u = [{inputs}]</code>:
-<code>ẋ = A x + B u</code>, outputs <code>y = C x + D u</code>. <code>fmi2DoStep</code> advances
-<code>x⁺ = Φ(h) x + Γ(h) u</code> with <code>[[Φ, Γ], [0, I]] = exp([[A, B], [0, 0]] h)</code>: exact
-for inputs held over the step, at any step size, variable steps included. Φ and Γ are computed
-once per step size and parameter set.</p>
+<code>ẋ = A x + B u</code>, outputs <code>y = C x + D u</code>. In Co-Simulation
+<code>fmi2DoStep</code> advances <code>x⁺ = Φ(h) x + Γ(h) u + S(h) u̇</code>, the three matrices
+read off the exponential of the generator of <code>[x, u, u̇]</code>: exact for inputs held over
+the step, or linear over it when their first derivatives <code>u̇</code> are set with
+<code>fmi2SetRealInputDerivatives</code>, at any step size, variable steps included. They are
+computed once per step size and parameter set. In Model Exchange the same <code>x</code> are the
+continuous states (the displacement and velocity outputs) and <code>der(...)</code> their
+derivatives.</p>
 <h2>Elements</h2>
 <table><tr><th>element</th><th>kind</th><th>extension e</th><th>stiffness</th><th>damping</th></tr>
 "#,
@@ -146,6 +150,11 @@ dampings and Rayleigh coefficients ≥ 0. A refused value changes nothing and th
 <code>fmi2ExitInitializationMode</code>; <code>modal.omega[k]</code> and <code>modal.zeta[k]</code> give the
 modes to compare a free vibration with.</li>
 <li>An importer that does not connect <code>…road.v</code> leaves it at 0.</li>
+<li>Input derivatives (order 1) apply to the coming step only: afterwards the inputs stand at
+their values at the new time and the derivatives are 0. Output derivatives up to order 3 and
+directional derivatives (with respect to states and inputs) are exact.</li>
+<li>FMU states hold the whole instance and serialize to versioned, checksummed bytes that only
+an instance of the same model and interface accepts.</li>
 <li>{calc} calculated parameters; outputs read after <code>fmi2SetReal</code> of inputs reflect those inputs.</li>
 </ul>
 <h2>Capabilities</h2>
@@ -156,6 +165,7 @@ modes to compare a free vibration with.</li>
 <tr><td>canGetAndSetFMUstate</td><td>{gs}</td></tr>
 <tr><td>canSerializeFMUstate</td><td>{ss}</td></tr>
 <tr><td>providesDirectionalDerivative</td><td>{dd}</td></tr>
+<tr><td>Model Exchange</td><td>{me}</td></tr>
 </table>
 <h2>Logging</h2>
 <p>Every rejected call logs a message naming the function, the variable and the value. Categories:</p>
@@ -168,6 +178,7 @@ modes to compare a free vibration with.</li>
         gs = c.can_get_and_set_fmu_state,
         ss = c.can_serialize_fmu_state,
         dd = c.provides_directional_derivative,
+        me = c.model_exchange,
     );
     for (name, description) in LOG_CATEGORIES {
         let _ = writeln!(html, "<li><code>{name}</code>: {}</li>", escape(description));

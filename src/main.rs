@@ -14,7 +14,7 @@ use ridefmu::spec::Spec;
 use cli::{args, harmonic, modes, random, report, ride};
 
 #[derive(Parser)]
-#[command(version, about = "Road-vehicle ride models as exact FMI 2.0 Co-Simulation FMUs, and the thesis' analyses")]
+#[command(version, about = "Road-vehicle ride models as exact FMI 2.0 FMUs, and the thesis' analyses")]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,

@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
-# The whole test suite, Rust and Python, on a fresh machine: installs what it needs (libclang
-# for the fmi crate's bindings, a Python venv with fmpy, numpy, scipy and pytest), builds every
-# FMU into fmu/, and runs both suites against the packaged FMUs.
+# The whole test suite, Rust and Python, on a fresh machine. It installs what it needs:
+# Debian's libclang-dev (bindgen, for the fmi crate), libtbb12 (for ecospy) and valgrind; a
+# Python venv with fmpy, scipy and the other importers; and fmi-sim from crates.io. Then it
+# builds every FMU into fmu/ and runs both suites against the packaged FMUs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if ! dpkg -s libclang-dev >/dev/null 2>&1; then
-    echo "== installing libclang-dev (bindgen, for the fmi crate used in the tests)"
+missing=()
+for package in libclang-dev libtbb12 valgrind; do
+    dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "== installing ${missing[*]}"
     apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
 if [ ! -x .venv/bin/python ]; then
@@ -17,6 +22,11 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check -r tools/requirements.txt
 
+if [ ! -x target/tools/bin/fmi-sim ]; then
+    echo "== installing fmi-sim (an independent Rust FMI importer) into target/tools"
+    cargo install --quiet --locked --root target/tools fmi-sim --version 0.7.0
+fi
+
 echo "== building the FMUs"
 cargo run --release
 
@@ -24,4 +34,5 @@ echo "== Rust tests"
 cargo test --release
 
 echo "== Python tests"
-RIDEFMU_FMU_DIR="$PWD/fmu" .venv/bin/python -m pytest -q tests/python
+RIDEFMU_FMU_DIR="$PWD/fmu" RIDEFMU_FMI_SIM="$PWD/target/tools/bin/fmi-sim" \
+    .venv/bin/python -m pytest -q tests/python
