@@ -3,16 +3,132 @@
 
 use nalgebra::DMatrix;
 
+/// Rows are handled four at a time.
+pub const LANES: usize = 4;
+
+/// A dense matrix in panels of four rows, each panel stored column by column: `M v` is then a
+/// run of independent four-wide multiply-adds over the columns, with no bookkeeping inside,
+/// which the compiler vectorizes for any size (a row-by-row dot product would be a serial
+/// chain, and generic loops over a handful of rows cost more in overhead than in arithmetic).
+#[derive(Clone, Debug)]
+pub struct Panels {
+    rows: usize,
+    columns: usize,
+    /// `data[p * columns + j]` holds rows `4p .. 4p + 4` of column `j`, zero-padded.
+    data: Vec<[f64; LANES]>,
+}
+
+/// Panels needed for `rows` rows.
+pub fn panels_for(rows: usize) -> usize {
+    rows.div_ceil(LANES)
+}
+
+impl Panels {
+    pub fn new(m: nalgebra::DMatrixView<f64>) -> Panels {
+        let (rows, columns) = m.shape();
+        let data = (0..panels_for(rows))
+            .flat_map(|p| (0..columns).map(move |j| std::array::from_fn(|r| if LANES * p + r < rows { m[(LANES * p + r, j)] } else { 0.0 })))
+            .collect();
+        Panels { rows, columns, data }
+    }
+
+    /// `out = M v` (with `add`, `out += M v`), `out` holding the rows in panels.
+    #[inline(always)]
+    pub fn multiply(&self, v: &[f64], out: &mut [[f64; LANES]], add: bool) {
+        let v = &v[..self.columns];
+        // Panel by index, not by chunks_exact: that would divide to count the chunks.
+        for (p, accumulator) in out.iter_mut().enumerate().take(panels_for(self.rows)) {
+            let panel = &self.data[p * self.columns..(p + 1) * self.columns];
+            let mut sum = if add { *accumulator } else { [0.0; LANES] };
+            for (column, &vj) in panel.iter().zip(v) {
+                for r in 0..LANES {
+                    sum[r] += column[r] * vj;
+                }
+            }
+            *accumulator = sum;
+        }
+    }
+
+    pub fn to_matrix(&self) -> DMatrix<f64> {
+        DMatrix::from_fn(self.rows, self.columns, |i, j| self.data[(i / LANES) * self.columns + j][i % LANES])
+    }
+}
+
+/// The layout of the vector `z = [x, 0…, u]` that the products act on: the state padded to
+/// whole panels (as the stepping writes it), then the inputs, so that one pass over `z`
+/// serves both blocks of `[L | R]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Layout {
+    pub states: usize,
+    pub inputs: usize,
+}
+
+impl Layout {
+    /// Where the inputs start in `z`.
+    pub fn input_offset(self) -> usize {
+        LANES * panels_for(self.states)
+    }
+
+    pub fn len(self) -> usize {
+        self.input_offset() + self.inputs
+    }
+
+    /// `[L | 0 | R]`, the columns of `[L | R]` placed at their positions in `z`.
+    pub fn widen(self, left: &DMatrix<f64>, right: &DMatrix<f64>) -> DMatrix<f64> {
+        let mut wide = DMatrix::zeros(left.nrows(), self.len());
+        wide.columns_mut(0, self.states).copy_from(left);
+        wide.columns_mut(self.input_offset(), self.inputs).copy_from(right);
+        wide
+    }
+}
+
+/// `[L | R] z` for every row, computed for all rows at once when first asked for after `z` or
+/// the matrices changed.
+#[derive(Clone, Debug)]
+pub struct Product {
+    matrix: Panels,
+    values: Vec<[f64; LANES]>,
+    fresh: bool,
+}
+
+impl Product {
+    pub fn new(layout: Layout, left: &DMatrix<f64>, right: &DMatrix<f64>) -> Product {
+        Product {
+            matrix: Panels::new(layout.widen(left, right).as_view()),
+            values: vec![[0.0; LANES]; panels_for(left.nrows())],
+            fresh: false,
+        }
+    }
+
+    pub fn invalidate(&mut self) {
+        self.fresh = false;
+    }
+
+    /// Row `i` of `[L | R] z`.
+    #[inline(always)]
+    pub fn row(&mut self, i: usize, z: &[f64]) -> f64 {
+        if !self.fresh {
+            self.refresh(z);
+        }
+        self.values[i / LANES][i % LANES]
+    }
+
+    #[inline(never)]
+    fn refresh(&mut self, z: &[f64]) {
+        self.matrix.multiply(z, &mut self.values, false);
+        self.fresh = true;
+    }
+}
+
 /// `x⁺ = Φ x + Γ u + S u̇`, exact for inputs that are constant (`u̇ = 0`, zero-order hold) or
 /// linear (first-order hold) over the step.
 #[derive(Clone, Debug)]
 pub struct Discrete {
-    states: usize,
-    /// Row-major `[Φ | Γ]`, `states × (states + inputs)`, so that a row times `[x, u]` is the
-    /// new state component.
-    transition: Vec<f64>,
-    /// Row-major `S = ∫₀ʰ e^{A(h-s)} B s ds`, `states × inputs`: the response to input slopes.
-    slope: Vec<f64>,
+    /// `[Φ | Γ]` over `z` (see [`Layout`]).
+    transition: Panels,
+    /// `S = ∫₀ʰ e^{A(h-s)} B s ds`: the response to input slopes.
+    slope: Panels,
+    layout: Layout,
 }
 
 impl Discrete {
@@ -27,40 +143,33 @@ impl Discrete {
         augmented.view_mut((0, n), (n, m)).copy_from(&(b * h));
         augmented.view_mut((n, n + m), (m, m)).fill_with_identity();
         let e = augmented.exp();
-        let transition = (0..n).flat_map(|i| (0..n + m).map(move |j| (i, j))).map(|ij| e[ij]).collect();
-        let slope = (0..n).flat_map(|i| (0..m).map(move |j| (i, n + m + j))).map(|ij| e[ij] * h).collect();
-        Discrete { states: n, transition, slope }
+        let layout = Layout { states: n, inputs: m };
+        let (phi, gamma) = (e.view((0, 0), (n, n)).into_owned(), e.view((0, n), (n, m)).into_owned());
+        let slope = e.view((0, n + m), (n, m)) * h;
+        Discrete { transition: Panels::new(layout.widen(&phi, &gamma).as_view()), slope: Panels::new(slope.as_view()), layout }
     }
 
     /// `Φ` and `Γ` as matrices, for analysis.
     pub fn matrices(&self) -> (DMatrix<f64>, DMatrix<f64>) {
-        let n = self.states;
-        let width = self.transition.len() / n;
-        let t = DMatrix::from_row_slice(n, width, &self.transition);
-        (t.columns(0, n).into_owned(), t.columns(n, width - n).into_owned())
+        let wide = self.transition.to_matrix();
+        let l = self.layout;
+        (wide.columns(0, l.states).into_owned(), wide.columns(l.input_offset(), l.inputs).into_owned())
     }
 
     /// `S` as a matrix, for analysis.
     pub fn slope_matrix(&self) -> DMatrix<f64> {
-        DMatrix::from_row_slice(self.states, self.slope.len() / self.states, &self.slope)
+        self.slope.to_matrix()
     }
 
-    /// Writes `Φ x + Γ u` into `next`, where `xu = [x, u]`, plus `S u̇` when inputs have slopes.
-    pub fn step(&self, xu: &[f64], slopes: Option<&[f64]>, next: &mut [f64]) {
-        let width = xu.len();
-        for (row, out) in self.transition.chunks_exact(width).zip(next.iter_mut()) {
-            *out = dot(row, xu);
-        }
+    /// Writes `Φ x + Γ u` into `next` (rows in panels), plus `S u̇` when inputs have slopes;
+    /// `z` is `[x, 0…, u]` as [`Layout`] describes.
+    #[inline]
+    pub fn step(&self, z: &[f64], slopes: Option<&[f64]>, next: &mut [[f64; LANES]]) {
+        self.transition.multiply(z, next, false);
         if let Some(du) = slopes {
-            for (row, out) in self.slope.chunks_exact(du.len()).zip(next.iter_mut()) {
-                *out += dot(row, du);
-            }
+            self.slope.multiply(du, next, true);
         }
     }
-}
-
-pub fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// Discretizations for the step sizes in use, most recent first. A master that alternates a

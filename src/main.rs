@@ -11,7 +11,7 @@ use ridefmu::package::{library_beside_executable, package};
 use ridefmu::simulator::Simulator;
 use ridefmu::spec::Spec;
 
-use cli::{args, harmonic, modes, random, report, ride};
+use cli::{args, bench, harmonic, modes, random, report, ride};
 
 #[derive(Parser)]
 #[command(version, about = "Road-vehicle ride models as exact FMI 2.0 FMUs, and the thesis' analyses")]
@@ -119,6 +119,20 @@ enum Command {
         #[arg(long, default_value = "fmu")]
         fmu_dir: PathBuf,
     },
+    /// Benchmark the co-simulation step through the C ABI against a bare loop, the price of
+    /// accuracy against RK4 and Euler, retuning, and fmpy runs; writes JSON as well.
+    Bench {
+        #[arg(long, default_value = "fmu")]
+        fmu_dir: PathBuf,
+        #[arg(long, default_value = "bench.json")]
+        out: PathBuf,
+        /// Python with fmpy, for the fmpy timings.
+        #[arg(long, default_value = ".venv/bin/python")]
+        python: PathBuf,
+        /// Few, short repetitions: checks that the benchmark runs, measures nothing reliable.
+        #[arg(long)]
+        quick: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -186,6 +200,7 @@ fn run(command: Command) -> Result<(), String> {
             ride::run(spec, &parameters, &road, common.json)
         }
         Command::Report { out, fmu_dir } => report::build(&out, &fmu_dir),
+        Command::Bench { fmu_dir, out, python, quick } => bench::run(&bench::Options { fmu_dir, out, python, quick }),
     }
 }
 

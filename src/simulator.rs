@@ -2,35 +2,34 @@
 //! FMI layer and the command-line tools both drive this; it knows nothing of FMI call
 //! sequences.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 
-use crate::engine::{Discrete, StepCache, dot};
+use crate::engine::{Discrete, LANES, Layout, Product, StepCache, panels_for};
 use crate::spec::Spec;
 use crate::system::{Mechanics, Modes, StateSpace};
 
-/// Matrices that follow from the parameters; rebuilt on demand after a parameter change.
+/// Matrices that follow from the parameters, rebuilt whenever they change.
 #[derive(Clone, Debug)]
 struct Derived {
     state_space: StateSpace,
-    /// Row-major `[C | D]`, one row per output.
-    output: Vec<f64>,
-    /// Row-major `[A | B]`, one row per state: the state derivatives.
-    dynamics: Vec<f64>,
+    /// `y = C x + D u`.
+    outputs: Product,
+    /// `ẋ = A x + B u`.
+    rates: Product,
 }
 
 impl Derived {
     fn new(state_space: StateSpace) -> Derived {
-        let rows = |left: &DMatrix<f64>, right: &DMatrix<f64>| -> Vec<f64> {
-            (0..left.nrows()).flat_map(|r| left.row(r).iter().chain(right.row(r).iter()).copied().collect::<Vec<_>>()).collect()
-        };
-        let output = rows(&state_space.c, &state_space.d);
-        let dynamics = rows(&state_space.a, &state_space.b);
-        Derived { state_space, output, dynamics }
+        let layout = Layout { states: state_space.a.nrows(), inputs: state_space.b.ncols() };
+        let outputs = Product::new(layout, &state_space.c, &state_space.d);
+        let rates = Product::new(layout, &state_space.a, &state_space.b);
+        Derived { state_space, outputs, rates }
     }
 
-    /// The derived matrices of the present parameters, built if a change dropped them.
-    fn of<'a>(slot: &'a mut Option<Derived>, spec: &Spec, parameters: &[f64]) -> &'a Derived {
-        slot.get_or_insert_with(|| Derived::new(StateSpace::new(spec, parameters)))
+    /// The state or the inputs changed.
+    fn moved(&mut self) {
+        self.outputs.invalidate();
+        self.rates.invalidate();
     }
 }
 
@@ -50,15 +49,16 @@ pub struct Simulator {
     spec: &'static Spec,
     parameters: Vec<f64>,
     start: Vec<f64>,
-    /// The state followed by the inputs, so that one row of `[Φ | Γ]` or `[C | D]` times this
-    /// vector is one new state or one output.
-    xu: Vec<f64>,
+    /// `[x, 0…, u]`: the state padded to whole panels (see [`Layout`]), then the inputs.
+    z: Vec<f64>,
+    layout: Layout,
     /// Input slopes `u̇` over the coming step (first-order hold); zero after each step.
     du: Vec<f64>,
     sloped: bool,
-    next: Vec<f64>,
+    /// The next state, swapped with `x` after a step.
+    next: Vec<[f64; LANES]>,
     time: f64,
-    derived: Option<Derived>,
+    derived: Derived,
     modes: Option<Modes>,
     steps: StepCache,
 }
@@ -67,16 +67,18 @@ impl Simulator {
     pub fn new(spec: &'static Spec) -> Simulator {
         let n = spec.states.len();
         let m = spec.inputs.len();
+        let parameters = spec.defaults();
         Simulator {
             spec,
-            parameters: spec.defaults(),
+            derived: Derived::new(StateSpace::new(spec, &parameters)),
+            parameters,
             start: vec![0.0; n],
-            xu: vec![0.0; n + m],
+            z: vec![0.0; Layout { states: n, inputs: m }.len()],
+            layout: Layout { states: n, inputs: m },
             du: vec![0.0; m],
             sloped: false,
-            next: vec![0.0; n],
+            next: vec![[0.0; LANES]; panels_for(n)],
             time: 0.0,
-            derived: None,
             modes: None,
             steps: StepCache::default(),
         }
@@ -110,7 +112,7 @@ impl Simulator {
             return Err(format!("{} gives a system matrix that is not finite", names.join(", ")));
         }
         self.parameters = candidate;
-        self.derived = Some(Derived::new(state_space));
+        self.derived = Derived::new(state_space);
         self.modes = None;
         self.steps.clear();
         Ok(())
@@ -126,12 +128,13 @@ impl Simulator {
             return Err(format!("start.{} = {value} is not finite", self.spec.states[i].0));
         }
         self.start[i] = value;
-        self.xu[i] = value;
+        self.z[i] = value;
+        self.derived.moved();
         Ok(())
     }
 
     pub fn state(&self) -> &[f64] {
-        &self.xu[..self.spec.states.len()]
+        &self.z[..self.layout.states]
     }
 
     /// Replaces the whole state vector (Model Exchange's fmi2SetContinuousStates).
@@ -139,19 +142,25 @@ impl Simulator {
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(format!("state {} ({}) = {} is not finite", i, self.spec.states[i].0, x[i]));
         }
-        self.xu[..x.len()].copy_from_slice(x);
+        self.z[..x.len()].copy_from_slice(x);
+        self.derived.moved();
         Ok(())
     }
 
     pub fn input(&self, i: usize) -> f64 {
-        self.xu[self.spec.states.len() + i]
+        self.z[self.layout.input_offset() + i]
+    }
+
+    fn inputs(&self) -> &[f64] {
+        &self.z[self.layout.input_offset()..]
     }
 
     pub fn set_input(&mut self, i: usize, value: f64) -> Result<(), String> {
         if !value.is_finite() {
             return Err(format!("{} = {value} is not finite", self.spec.inputs[i].0));
         }
-        self.xu[self.spec.states.len() + i] = value;
+        self.z[self.layout.input_offset() + i] = value;
+        self.derived.moved();
         Ok(())
     }
 
@@ -177,30 +186,26 @@ impl Simulator {
         self.time = time;
     }
 
-    pub fn state_space(&mut self) -> &StateSpace {
-        &Derived::of(&mut self.derived, self.spec, &self.parameters).state_space
+    pub fn state_space(&self) -> &StateSpace {
+        &self.derived.state_space
     }
 
     /// `y_i = C_i x + D_i u` at the present state and inputs.
     pub fn output(&mut self, i: usize) -> f64 {
-        let width = self.xu.len();
-        let derived = Derived::of(&mut self.derived, self.spec, &self.parameters);
-        dot(&derived.output[i * width..(i + 1) * width], &self.xu)
+        self.derived.outputs.row(i, &self.z)
     }
 
     /// `ẋ_j = A_j x + B_j u`.
     pub fn state_derivative(&mut self, j: usize) -> f64 {
-        let width = self.xu.len();
-        let derived = Derived::of(&mut self.derived, self.spec, &self.parameters);
-        dot(&derived.dynamics[j * width..(j + 1) * width], &self.xu)
+        self.derived.rates.row(j, &self.z)
     }
 
     /// The `order`-th time derivative of output `i` now, with the inputs moving at their set
     /// slopes: `y⁽ᵏ⁾ = C Aᵏ x + C Aᵏ⁻¹ B u + C Aᵏ⁻² B u̇ + D u⁽ᵏ⁾` (`u⁽ᵏ⁾ = 0` for `k ≥ 2`).
-    pub fn output_derivative(&mut self, i: usize, order: u32) -> f64 {
+    pub fn output_derivative(&self, i: usize, order: u32) -> f64 {
         let n = self.spec.states.len();
-        let x = DVector::from_column_slice(&self.xu[..n]);
-        let u = DVector::from_column_slice(&self.xu[n..]);
+        let x = DVector::from_column_slice(self.state());
+        let u = DVector::from_column_slice(self.inputs());
         let du = DVector::from_column_slice(&self.du);
         let ss = self.state_space();
         // d^k x / dt^k, from ẋ = A x + B u with u linear in time.
@@ -224,32 +229,35 @@ impl Simulator {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!("the step size {h} is not a finite positive number"));
         }
-        let ss = &Derived::of(&mut self.derived, self.spec, &self.parameters).state_space;
+        let ss = &self.derived.state_space;
         let discrete = self.steps.get(h, || Discrete::new(&ss.a, &ss.b, h));
-        discrete.step(&self.xu, self.sloped.then_some(self.du.as_slice()), &mut self.next);
-        if !self.next.iter().all(|x| x.is_finite()) {
+        discrete.step(&self.z, self.sloped.then_some(self.du.as_slice()), &mut self.next);
+        if !self.next.as_flattened().iter().all(|x| x.is_finite()) {
             return Err(format!("the state after a step of {h} s is not finite"));
         }
-        let n = self.next.len();
-        self.xu[..n].copy_from_slice(&self.next);
+        // Whole panels, so the copies stay fixed-size (no call to memcpy).
+        for (panel, next) in self.z.chunks_exact_mut(LANES).zip(&self.next) {
+            panel.copy_from_slice(next);
+        }
         if self.sloped {
-            for (u, du) in self.xu[n..].iter_mut().zip(self.du.iter_mut()) {
+            let offset = self.layout.input_offset();
+            for (u, du) in self.z[offset..].iter_mut().zip(self.du.iter_mut()) {
                 *u += *du * h;
                 *du = 0.0;
             }
             self.sloped = false;
         }
+        self.derived.moved();
         self.time += h;
         Ok(())
     }
 
     pub fn snapshot(&self) -> Snapshot {
-        let n = self.spec.states.len();
         Snapshot {
             parameters: self.parameters.clone(),
             start: self.start.clone(),
-            state: self.xu[..n].to_vec(),
-            inputs: self.xu[n..].to_vec(),
+            state: self.state().to_vec(),
+            inputs: self.inputs().to_vec(),
             input_slopes: self.du.clone(),
             time: self.time,
         }
@@ -273,10 +281,10 @@ impl Simulator {
         let mut sim = Simulator::new(spec);
         let changes: Vec<(usize, f64)> = s.parameters.iter().copied().enumerate().collect();
         sim.set_parameters(&changes)?;
-        let n = spec.states.len();
         sim.start.copy_from_slice(&s.start);
-        sim.xu[..n].copy_from_slice(&s.state);
-        sim.xu[n..].copy_from_slice(&s.inputs);
+        sim.z[..s.state.len()].copy_from_slice(&s.state);
+        let offset = sim.layout.input_offset();
+        sim.z[offset..].copy_from_slice(&s.inputs);
         sim.du.copy_from_slice(&s.input_slopes);
         sim.sloped = sim.du.iter().any(|d| *d != 0.0);
         sim.time = s.time;

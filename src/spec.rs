@@ -132,6 +132,15 @@ pub struct Variable {
     pub derivative: Option<usize>,
 }
 
+/// What the FMI layer needs of a variable on every call, packed apart from names and
+/// descriptions so that value-reference lookups stay in cache.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Slot {
+    pub role: Role,
+    pub causality: Causality,
+    pub variability: Variability,
+}
+
 /// A model with everything the FMU and the tools need derived from its definition.
 #[derive(Debug)]
 pub struct Spec {
@@ -150,8 +159,17 @@ pub struct Spec {
     pub inputs: Vec<(String, Unit)>,
     pub outputs: Vec<Output>,
     pub variables: Vec<Variable>,
+    /// `variables` reduced to their slots, indexed by value reference.
+    pub slots: Vec<Slot>,
+    /// Output and input index of each value reference (`NONE` where it is neither): the
+    /// variables a master reads and writes on every step, found without a `match`.
+    pub output_of: Vec<u32>,
+    pub input_of: Vec<u32>,
     pub guid: String,
 }
+
+/// No index, in [`Spec::output_of`] and [`Spec::input_of`].
+pub const NONE: u32 = u32::MAX;
 
 impl Spec {
     /// The specs of every shipped model, in [`models::ALL`] order, built on first use.
@@ -321,9 +339,16 @@ impl Spec {
             inputs,
             outputs,
             variables: Vec::new(),
+            slots: Vec::new(),
+            output_of: Vec::new(),
+            input_of: Vec::new(),
             guid: String::new(),
         };
         spec.variables = variables(&spec);
+        spec.slots = spec.variables.iter().map(|v| Slot { role: v.role, causality: v.causality, variability: v.variability }).collect();
+        let index = |pick: fn(Role) -> Option<usize>| spec.slots.iter().map(|s| pick(s.role).map_or(NONE, |i| i as u32)).collect();
+        spec.output_of = index(|r| if let Role::Output(i) = r { Some(i) } else { None });
+        spec.input_of = index(|r| if let Role::Input(i) = r { Some(i) } else { None });
         spec.guid = guid(&spec);
         spec
     }

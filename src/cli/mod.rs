@@ -1,6 +1,7 @@
 //! The command-line tools on top of the library.
 
 pub mod args;
+pub mod bench;
 pub mod harmonic;
 pub mod modes;
 pub mod plot;

@@ -6,7 +6,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use super::saved::SavedState;
 use super::*;
 use crate::simulator::Simulator;
-use crate::spec::{Causality, Role, Spec, Variability, Variable};
+use crate::spec::{Causality, NONE, Role, Slot, Spec, Variability, Variable};
 
 /// Which FMI interface an instance was created for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -352,37 +352,64 @@ impl Instance {
     }
 
     fn variable(&self, vr: fmi2ValueReference) -> Result<&'static Variable, String> {
-        let variables = &self.spec().variables;
-        variables.get(vr as usize).ok_or_else(|| {
-            format!("value reference {vr} is unknown (this model has value references 0 to {})", variables.len() - 1)
-        })
+        self.slot(vr)?;
+        Ok(&self.spec().variables[vr as usize])
+    }
+
+    /// The slot of a value reference: what the hot paths need, without names.
+    #[inline]
+    fn slot(&self, vr: fmi2ValueReference) -> Result<Slot, String> {
+        match self.spec().slots.get(vr as usize) {
+            Some(slot) => Ok(*slot),
+            None => Err(self.unknown(vr)),
+        }
+    }
+
+    #[cold]
+    fn unknown(&self, vr: fmi2ValueReference) -> String {
+        format!("value reference {vr} is unknown (this model has value references 0 to {})", self.spec().slots.len() - 1)
     }
 
     /// Whether the variable may be set in the present state (FMI 2.0 §2.2.7).
-    fn check_settable(&self, vr: fmi2ValueReference, v: &Variable) -> Result<(), String> {
-        let settable = match (v.causality, self.state) {
+    #[inline]
+    fn check_settable(&self, vr: fmi2ValueReference, slot: Slot) -> Result<(), String> {
+        let settable = match (slot.causality, self.state) {
             (Causality::Output | Causality::CalculatedParameter | Causality::Local, _) => false,
             (Causality::Input, _) => true,
             (Causality::Parameter, Instantiated | InitializationMode) => true,
-            (Causality::Parameter, StepComplete | EventMode) => v.variability == Variability::Tunable,
+            (Causality::Parameter, StepComplete | EventMode) => slot.variability == Variability::Tunable,
             (Causality::Parameter, _) => false,
         };
-        if settable {
-            return Ok(());
-        }
-        let why = match (v.causality, v.variability) {
+        if settable { Ok(()) } else { Err(self.not_settable(vr, slot)) }
+    }
+
+    #[cold]
+    fn not_settable(&self, vr: fmi2ValueReference, slot: Slot) -> String {
+        let v = &self.spec().variables[vr as usize];
+        let why = match (slot.causality, slot.variability) {
             (Causality::Output, _) => "it is an output",
             (Causality::CalculatedParameter, _) => "it is a calculated parameter",
             (Causality::Local, _) => "it is computed by the model",
             (_, Variability::Fixed) => "it is a fixed parameter, settable only before fmi2ExitInitializationMode",
             _ => "in continuous-time mode only inputs can be set",
         };
-        Err(format!("{} (vr {vr}) cannot be set in state {:?}: {why}", v.name, self.state))
+        format!("{} (vr {vr}) cannot be set in state {:?}: {why}", v.name, self.state)
     }
 
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], values: &mut [f64]) -> Result<fmi2Status, String> {
+        let spec = self.sim.spec();
         for (&vr, value) in vrs.iter().zip(values) {
-            *value = match self.variable(vr)?.role {
+            match spec.output_of.get(vr as usize) {
+                Some(&o) if o != NONE => *value = self.sim.output(o as usize),
+                _ => *value = self.get_other(vr)?,
+            }
+        }
+        Ok(fmi2OK)
+    }
+
+    /// A variable other than an output.
+    fn get_other(&mut self, vr: fmi2ValueReference) -> Result<f64, String> {
+        Ok(match self.slot(vr)?.role {
                 Role::Parameter(i) => self.sim.parameter(i),
                 Role::Start(i) => self.sim.start(i),
                 Role::Input(i) => self.sim.input(i),
@@ -390,35 +417,50 @@ impl Instance {
                 Role::ModalOmega(k) => self.sim.modes().omega[k],
                 Role::ModalZeta(k) => self.sim.modes().zeta[k],
                 Role::Derivative(j) => self.sim.state_derivative(j),
-            };
-        }
-        Ok(fmi2OK)
+        })
     }
 
     /// Sets all values or, if one is refused, none.
     pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> Result<fmi2Status, String> {
+        // Inputs are settable in every state SetReal is allowed in: the master's per-step
+        // call needs only the finiteness check.
+        let spec = self.sim.spec();
+        let inputs_only = vrs.iter().zip(values).all(|(&vr, v)| spec.input_of.get(vr as usize).is_some_and(|&i| i != NONE) && v.is_finite());
+        if inputs_only {
+            for (&vr, &value) in vrs.iter().zip(values) {
+                self.sim.set_input(spec.input_of[vr as usize] as usize, value)?;
+            }
+            return Ok(fmi2OK);
+        }
+        let slots = &spec.slots;
         let mut parameters = Vec::new();
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = self.variable(vr)?;
-            self.check_settable(vr, v)?;
+            let slot = self.slot(vr)?;
+            self.check_settable(vr, slot)?;
             if !value.is_finite() {
-                return Err(format!("{} (vr {vr}) = {value} is not finite", v.name));
+                return Err(self.not_finite(vr, value));
             }
-            if let Role::Parameter(i) = v.role {
+            if let Role::Parameter(i) = slot.role {
                 parameters.push((i, value));
             }
         }
         if !parameters.is_empty() {
             self.sim.set_parameters(&parameters)?;
         }
+        // Everything is checked: nothing below can fail.
         for (&vr, &value) in vrs.iter().zip(values) {
-            match self.variable(vr)?.role {
+            match slots[vr as usize].role {
                 Role::Start(i) => self.sim.set_start(i, value)?,
                 Role::Input(i) => self.sim.set_input(i, value)?,
                 _ => {}
             }
         }
         Ok(fmi2OK)
+    }
+
+    #[cold]
+    fn not_finite(&self, vr: fmi2ValueReference, value: f64) -> String {
+        format!("{} (vr {vr}) = {value} is not finite", self.spec().variables[vr as usize].name)
     }
 
     /// Rejects any value reference: every variable of these models is a Real.

@@ -1,0 +1,367 @@
+//! `ridefmu bench`: what a co-simulation step costs through the C ABI of the packaged FMUs,
+//! beside the floor of the same recursion as a bare loop; what accuracy costs against RK4 and
+//! forward Euler; what retuning costs; and where an fmpy run's time goes. Prints a table and
+//! writes JSON with the machine description. Nothing here asserts a time.
+
+use std::f64::consts::PI;
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use nalgebra::{DMatrix, DVector};
+use ridefmu::analysis::harmonic::response;
+use ridefmu::engine::Discrete;
+use ridefmu::fmi2::{fmi2Component, fmi2OK, fmi2Status, fmi2ValueReference};
+use ridefmu::loader::{Fmu, Functions, Instance};
+use ridefmu::simulator::Simulator;
+use ridefmu::spec::Spec;
+use ridefmu::system::StateSpace;
+use serde_json::{Value, json};
+
+use super::sci;
+
+pub struct Options {
+    pub fmu_dir: PathBuf,
+    pub out: PathBuf,
+    pub python: PathBuf,
+    /// Fewer and shorter repetitions, to check that the benchmark runs.
+    pub quick: bool,
+}
+
+/// Median and spread of repeated measurements.
+struct Stats {
+    median: f64,
+    low: f64,
+    high: f64,
+}
+
+impl Stats {
+    /// From per-repetition values: median, and the 10th and 90th percentiles.
+    fn of(mut values: Vec<f64>) -> Stats {
+        values.sort_by(f64::total_cmp);
+        let at = |q: f64| values[((values.len() - 1) as f64 * q).round() as usize];
+        Stats { median: at(0.5), low: at(0.1), high: at(0.9) }
+    }
+
+    fn json(&self) -> Value {
+        json!({"median": self.median, "p10": self.low, "p90": self.high})
+    }
+}
+
+/// Nanoseconds per iteration of `work`, over `repetitions` runs of `iterations` each.
+fn time_per_iteration(repetitions: usize, iterations: usize, mut work: impl FnMut(usize)) -> Stats {
+    work(0); // warm caches, fill the step cache
+    let runs = (0..repetitions)
+        .map(|_| {
+            let start = Instant::now();
+            for k in 0..iterations {
+                work(k);
+            }
+            start.elapsed().as_nanos() as f64 / iterations as f64
+        })
+        .collect();
+    Stats::of(runs)
+}
+
+fn check(status: fmi2Status, what: &str) {
+    assert_eq!(status, fmi2OK, "{what} failed during the benchmark");
+}
+
+/// The master's cycle per communication step: set every input, step, get every output.
+fn cycle_cost(fmu: &Fmu, spec: &Spec, repetitions: usize, iterations: usize) -> Result<Stats, String> {
+    let instance = Instance::new(fmu, "bench")?;
+    instance.setup(0.0, None)?;
+    instance.enter_initialization_mode()?;
+    instance.exit_initialization_mode()?;
+    let inputs: Vec<fmi2ValueReference> = spec.inputs.iter().map(|i| fmu.value_reference(&i.0)).collect::<Result<_, _>>()?;
+    let outputs: Vec<fmi2ValueReference> = fmu.names_with_causality("output").iter().map(|n| fmu.value_reference(n)).collect::<Result<_, _>>()?;
+    let table = road_table(inputs.len());
+    let mut y = vec![0.0; outputs.len()];
+    let f: &Functions = fmu.functions();
+    let c: fmi2Component = instance.component();
+    let h = 0.001;
+    let mut step = 0usize;
+    let stats = time_per_iteration(repetitions, iterations, |k| unsafe {
+        let u = &table[k % table.len()];
+        check((f.set_real)(c, inputs.as_ptr(), inputs.len(), u.as_ptr()), "fmi2SetReal");
+        check((f.do_step)(c, step as f64 * h, h, 1), "fmi2DoStep");
+        step += 1;
+        check((f.get_real)(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()), "fmi2GetReal");
+        black_box(&y);
+    });
+    Ok(stats)
+}
+
+/// A short cycle of road values, so inputs change every step.
+fn road_table(inputs: usize) -> Vec<Vec<f64>> {
+    (0..64).map(|k| (0..inputs).map(|i| 0.01 * ((k * 7 + i * 3) as f64 * 0.1).sin()).collect()).collect()
+}
+
+/// The floor: `x⁺ = Φ x + Γ u`, `y = C x + D u` as a bare loop over the same dense matrices,
+/// column by column so the compiler can vectorize it.
+fn floor_cost(spec: &'static Spec, repetitions: usize, iterations: usize) -> Stats {
+    let ss = StateSpace::new(spec, &spec.defaults());
+    let (phi, gamma) = Discrete::new(&ss.a, &ss.b, 0.001).matrices();
+    let (n, m, p) = (phi.nrows(), gamma.ncols(), ss.c.nrows());
+    // Column-major [Φ | Γ] and [C | D].
+    let transition: Vec<f64> = phi.iter().chain(gamma.iter()).copied().collect();
+    let output: Vec<f64> = ss.c.iter().chain(ss.d.iter()).copied().collect();
+    let table = road_table(m);
+    let (mut xu, mut next, mut y) = (vec![0.0; n + m], vec![0.0; n], vec![0.0; p]);
+    time_per_iteration(repetitions, iterations, |k| {
+        xu[n..].copy_from_slice(&table[k % table.len()]);
+        next.fill(0.0);
+        for (column, &v) in transition.chunks_exact(n).zip(xu.iter()) {
+            for (acc, a) in next.iter_mut().zip(column) {
+                *acc += a * v;
+            }
+        }
+        xu[..n].copy_from_slice(&next);
+        y.fill(0.0);
+        for (column, &v) in output.chunks_exact(p).zip(xu.iter()) {
+            for (acc, a) in y.iter_mut().zip(column) {
+                *acc += a * v;
+            }
+        }
+        black_box(&y);
+    })
+}
+
+/// The cost of changing a tunable parameter before a step (a new Φ and Γ), per cycle.
+fn retune_cost(fmu: &Fmu, spec: &Spec, repetitions: usize, iterations: usize) -> Result<Stats, String> {
+    let instance = Instance::new(fmu, "retune")?;
+    instance.setup(0.0, None)?;
+    instance.enter_initialization_mode()?;
+    instance.exit_initialization_mode()?;
+    let damping = spec.parameters.iter().find(|p| p.name.ends_with("suspension.damping")).expect("every model has a suspension damper");
+    let vr = [fmu.value_reference(&damping.name)?];
+    let f = fmu.functions();
+    let c = instance.component();
+    let h = 0.001;
+    let mut step = 0usize;
+    Ok(time_per_iteration(repetitions, iterations, |k| unsafe {
+        check((f.set_real)(c, vr.as_ptr(), 1, [1000.0 + (k % 2) as f64].as_ptr()), "fmi2SetReal");
+        check((f.do_step)(c, step as f64 * h, h, 1), "fmi2DoStep");
+        step += 1;
+    }))
+}
+
+/// Harmonic road input `z = Y sin ω t` on every wheel, from rest.
+struct Harmonic {
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
+    omega: f64,
+    amplitude: f64,
+}
+
+impl Harmonic {
+    fn input(&self, t: f64) -> DVector<f64> {
+        let roads = self.b.ncols() / 2;
+        let (z, v) = (self.amplitude * (self.omega * t).sin(), self.amplitude * self.omega * (self.omega * t).cos());
+        DVector::from_iterator(2 * roads, (0..roads).flat_map(|_| [z, v]))
+    }
+
+    /// The analytic state at `t`: the steady state plus the decaying free response that
+    /// starts the system from rest, `x = x_ss(t) + e^{At} (0 - x_ss(0))`.
+    fn exact(&self, ss: &StateSpace, t: f64) -> DVector<f64> {
+        let n = self.a.nrows();
+        let roads = self.b.ncols() / 2;
+        let identity = StateSpace { c: DMatrix::identity(n, n), d: DMatrix::zeros(n, 2 * roads), ..ss.clone() };
+        let g = response(&identity, self.omega, &vec![0.0; roads]).expect("damped");
+        let steady = |t: f64| DVector::from_iterator(n, g.iter().map(|c| self.amplitude * (c * nalgebra::Complex::from_polar(1.0, self.omega * t)).im));
+        steady(t) - (&self.a * t).exp() * steady(0.0)
+    }
+
+    fn derivative(&self, x: &DVector<f64>, t: f64) -> DVector<f64> {
+        &self.a * x + &self.b * self.input(t)
+    }
+}
+
+/// Integrates to `end` with `steps` steps of a method; returns the final state.
+fn integrate(method: &str, problem: &Harmonic, spec: &'static Spec, end: f64, steps: usize) -> DVector<f64> {
+    let h = end / steps as f64;
+    let n = problem.a.nrows();
+    let mut x = DVector::zeros(n);
+    let mut sim = Simulator::new(spec);
+    for k in 0..steps {
+        let t = k as f64 * h;
+        x = match method {
+            "Euler" => &x + problem.derivative(&x, t) * h,
+            "RK4" => {
+                let k1 = problem.derivative(&x, t);
+                let k2 = problem.derivative(&(&x + &k1 * (h / 2.0)), t + h / 2.0);
+                let k3 = problem.derivative(&(&x + &k2 * (h / 2.0)), t + h / 2.0);
+                let k4 = problem.derivative(&(&x + &k3 * h), t + h);
+                &x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0)
+            }
+            // The FMU's stepping with the input's slope over each step (first-order hold).
+            _ => {
+                let (u0, u1) = (problem.input(t), problem.input(t + h));
+                for (i, (a, b)) in u0.iter().zip(u1.iter()).enumerate() {
+                    sim.set_input(i, *a).expect("finite");
+                    sim.set_input_slope(i, (b - a) / h).expect("finite");
+                }
+                sim.step(h).expect("a finite step");
+                DVector::from_column_slice(sim.state())
+            }
+        };
+    }
+    x
+}
+
+/// Relative error at `end` and the steps needed for 1e-6 for each method, with wall time.
+fn accuracy(spec: &'static Spec, quick: bool) -> Vec<Value> {
+    let ss = StateSpace::new(spec, &spec.defaults());
+    let problem = Harmonic { a: ss.a.clone(), b: ss.b.clone(), omega: 2.0 * PI * (50.0 / 3.6) / 6.0, amplitude: 0.01 };
+    let end = 2.0;
+    let exact = problem.exact(&ss, end);
+    let scale = exact.amax();
+    let mut rows = Vec::new();
+    for method in ["exact (first-order hold)", "RK4", "Euler"] {
+        let mut errors = Vec::new();
+        let mut reached = None;
+        let mut steps = 25usize;
+        let limit = if quick { 20_000 } else { 5_000_000 };
+        while steps <= limit {
+            let h = end / steps as f64;
+            let x = integrate(method, &problem, spec, end, steps);
+            let error = (&x - &exact).amax() / scale;
+            errors.push(json!({"steps": steps, "h": h, "relative_error": if error.is_finite() { error } else { f64::INFINITY }}));
+            if reached.is_none() && error <= 1e-6 {
+                let start = Instant::now();
+                black_box(integrate(method, &problem, spec, end, steps));
+                reached = Some((steps, h, start.elapsed().as_secs_f64()));
+                break;
+            }
+            steps *= 2;
+        }
+        rows.push(json!({
+            "model": spec.def.name,
+            "method": method,
+            "errors": errors,
+            "to_1e-6": reached.map(|(steps, h, seconds)| json!({"steps": steps, "h": h, "seconds": seconds})),
+        }));
+    }
+    rows
+}
+
+/// Wall time of `fmpy.simulate_fmu` for 100 s at 1 ms, measured by the venv's Python.
+fn fmpy_run(python: &Path, fmu: &Path, stop: f64) -> Result<f64, String> {
+    let script = format!(
+        "import time, fmpy\nt = time.perf_counter()\nfmpy.simulate_fmu({:?}, stop_time={stop}, output_interval=0.001)\nprint(time.perf_counter() - t)",
+        fmu.display().to_string()
+    );
+    let output = Command::new(python).args(["-c", &script]).output().map_err(|e| format!("{}: {e}", python.display()))?;
+    if !output.status.success() {
+        return Err(String::from_utf8_lossy(&output.stderr).lines().last().unwrap_or("").to_string());
+    }
+    String::from_utf8_lossy(&output.stdout).trim().parse().map_err(|_| "no time printed".into())
+}
+
+fn machine() -> Value {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let cpu = cpuinfo.lines().find_map(|l| l.strip_prefix("model name")).map(|l| l.trim_start_matches([' ', '\t', ':']).to_string());
+    let rustc = Command::new("rustc").arg("--version").output().ok().map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
+    let kernel = std::fs::read_to_string("/proc/sys/kernel/osrelease").ok().map(|s| s.trim().to_string());
+    json!({
+        "cpu": cpu,
+        "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+        "os": std::env::consts::OS,
+        "arch": std::env::consts::ARCH,
+        "kernel": kernel,
+        "rustc": rustc,
+        "ridefmu": env!("CARGO_PKG_VERSION"),
+    })
+}
+
+pub fn run(options: &Options) -> Result<(), String> {
+    let (repetitions, iterations) = if options.quick { (3, 2_000) } else { (21, 200_000) };
+    let machine = machine();
+    println!("machine: {} ({} cores)", machine["cpu"].as_str().unwrap_or("unknown CPU"), machine["cores"]);
+    println!("\n1. Step cycle through the C ABI (fmi2SetReal all inputs, fmi2DoStep, fmi2GetReal all outputs), ns per cycle");
+    println!("{:<16} {:>8} {:>8} {:>20} {:>10} {:>20} {:>8}", "model", "states", "outputs", "cycle median [p10-p90]", "", "floor median [p10-p90]", "ratio");
+    let mut cycles = Vec::new();
+    let mut retunes = Vec::new();
+    let mut fmpy = Vec::new();
+    for spec in Spec::all() {
+        let path = options.fmu_dir.join(format!("{}.fmu", spec.def.name));
+        let fmu = Fmu::open(&path)?;
+        let cycle = cycle_cost(&fmu, spec, repetitions, iterations)?;
+        let floor = floor_cost(spec, repetitions, iterations);
+        let outputs = spec.outputs.len();
+        println!(
+            "{:<16} {:>8} {:>8} {:>8.1} [{:>5.1}-{:>5.1}] {:>10} {:>8.1} [{:>5.1}-{:>5.1}] {:>8.2}",
+            spec.def.name,
+            spec.states.len(),
+            outputs,
+            cycle.median,
+            cycle.low,
+            cycle.high,
+            "",
+            floor.median,
+            floor.low,
+            floor.high,
+            cycle.median / floor.median
+        );
+        cycles.push(json!({
+            "model": spec.def.name, "states": spec.states.len(), "inputs": spec.inputs.len(), "outputs": outputs,
+            "cycle_ns": cycle.json(), "floor_ns": floor.json(), "ratio": cycle.median / floor.median,
+        }));
+        let retune = retune_cost(&fmu, spec, repetitions, iterations / 20)?;
+        retunes.push((spec.def.name, retune, cycle.median));
+        let stop = if options.quick { 1.0 } else { 100.0 };
+        fmpy.push((spec.def.name, fmpy_run(&options.python, &path, stop), cycle.median, stop));
+    }
+
+    println!("\n2. Price of accuracy: harmonic road (L = 6 m, 50 km/h), state at t = 2 s against the analytic solution");
+    let mut accuracy_rows = Vec::new();
+    for name in ["QuarterCar2DOF", "HalfCar"] {
+        let spec = Spec::find(name).expect("model");
+        for row in accuracy(spec, options.quick) {
+            let errors: Vec<String> = row["errors"].as_array().expect("errors").iter().map(|e| format!("{}:{}", e["steps"], sci(e["relative_error"].as_f64().unwrap_or(f64::NAN), 1))).collect();
+            let reached = match &row["to_1e-6"] {
+                Value::Null => "not reached".to_string(),
+                r => format!("{} steps (h = {}), {} s", r["steps"], sci(r["h"].as_f64().unwrap_or(0.0), 2), sci(r["seconds"].as_f64().unwrap_or(0.0), 2)),
+            };
+            println!("{:<16} {:<26} to 1e-6: {reached}", name, row["method"].as_str().unwrap_or(""));
+            println!("{:<16} {:<26} steps:error {}", "", "", errors.join(" "));
+            accuracy_rows.push(row);
+        }
+    }
+
+    println!("\n3. Retuning: fmi2SetReal of a damping plus fmi2DoStep (new Φ, Γ, S by the matrix exponential), ns per cycle");
+    let mut retune_rows = Vec::new();
+    for (name, retune, cycle) in &retunes {
+        println!("{:<16} {:>10.0} [{:.0}-{:.0}]  ({:.0} times a plain cycle)", name, retune.median, retune.low, retune.high, retune.median / cycle);
+        retune_rows.push(json!({"model": name, "retune_ns": retune.json()}));
+    }
+
+    println!("\n4. fmpy.simulate_fmu, {} s at h = 1 ms: wall time and the share spent inside the FMU (cycle cost × steps)", fmpy.first().map_or(0.0, |f| f.3));
+    let mut fmpy_rows = Vec::new();
+    for (name, wall, cycle, stop) in &fmpy {
+        let inside = cycle * 1e-9 * stop / 0.001;
+        match wall {
+            Ok(wall) => {
+                println!("{:<16} {:>8.3} s wall, {:>8.4} s in the FMU ({:.2} %)", name, wall, inside, 100.0 * inside / wall);
+                fmpy_rows.push(json!({"model": name, "stop_time": stop, "wall_s": wall, "inside_fmu_s": inside, "share": inside / wall}));
+            }
+            Err(e) => {
+                println!("{name:<16} skipped: {e}");
+                fmpy_rows.push(json!({"model": name, "skipped": e}));
+            }
+        }
+    }
+    let report = json!({
+        "machine": machine,
+        "repetitions": repetitions,
+        "iterations": iterations,
+        "cycles": cycles,
+        "accuracy": accuracy_rows,
+        "retune": retune_rows,
+        "fmpy": fmpy_rows,
+    });
+    std::fs::write(&options.out, serde_json::to_string_pretty(&report).expect("JSON")).map_err(|e| format!("cannot write {}: {e}", options.out.display()))?;
+    println!("\n{}", options.out.display());
+    Ok(())
+}
