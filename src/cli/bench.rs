@@ -173,8 +173,12 @@ impl Harmonic {
         steady(t) - (&self.a * t).exp() * steady(0.0)
     }
 
-    fn derivative(&self, x: &DVector<f64>, t: f64) -> DVector<f64> {
-        &self.a * x + &self.b * self.input(t)
+    /// `ẋ` with the input as a co-simulation master passes it: its value at the step's start
+    /// `t0` and its slope over the step (first-order hold), whatever the method.
+    fn derivative(&self, x: &DVector<f64>, t0: f64, h: f64, s: f64) -> DVector<f64> {
+        let (u0, u1) = (self.input(t0), self.input(t0 + h));
+        let u = &u0 + (u1 - &u0) * (s / h);
+        &self.a * x + &self.b * u
     }
 }
 
@@ -187,12 +191,12 @@ fn integrate(method: &str, problem: &Harmonic, spec: &'static Spec, end: f64, st
     for k in 0..steps {
         let t = k as f64 * h;
         x = match method {
-            "Euler" => &x + problem.derivative(&x, t) * h,
+            "Euler" => &x + problem.derivative(&x, t, h, 0.0) * h,
             "RK4" => {
-                let k1 = problem.derivative(&x, t);
-                let k2 = problem.derivative(&(&x + &k1 * (h / 2.0)), t + h / 2.0);
-                let k3 = problem.derivative(&(&x + &k2 * (h / 2.0)), t + h / 2.0);
-                let k4 = problem.derivative(&(&x + &k3 * h), t + h);
+                let k1 = problem.derivative(&x, t, h, 0.0);
+                let k2 = problem.derivative(&(&x + &k1 * (h / 2.0)), t, h, h / 2.0);
+                let k3 = problem.derivative(&(&x + &k2 * (h / 2.0)), t, h, h / 2.0);
+                let k4 = problem.derivative(&(&x + &k3 * h), t, h, h);
                 &x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0)
             }
             // The FMU's stepping with the input's slope over each step (first-order hold).
@@ -222,7 +226,7 @@ fn accuracy(spec: &'static Spec, quick: bool) -> Vec<Value> {
         let mut errors = Vec::new();
         let mut reached = None;
         let mut steps = 25usize;
-        let limit = if quick { 20_000 } else { 5_000_000 };
+        let limit = if quick { 20_000 } else { 1 << 23 };
         while steps <= limit {
             let h = end / steps as f64;
             let x = integrate(method, &problem, spec, end, steps);
@@ -314,7 +318,8 @@ pub fn run(options: &Options) -> Result<(), String> {
         fmpy.push((spec.def.name, fmpy_run(&options.python, &path, stop), cycle.median, stop));
     }
 
-    println!("\n2. Price of accuracy: harmonic road (L = 6 m, 50 km/h), state at t = 2 s against the analytic solution");
+    println!("\n2. Price of accuracy: harmonic road (L = 6 m, 50 km/h), state at t = 2 s against the analytic solution;");
+    println!("   every method gets the input as a master passes it: values and slopes at the communication points");
     let mut accuracy_rows = Vec::new();
     for name in ["QuarterCar2DOF", "HalfCar"] {
         let spec = Spec::find(name).expect("model");

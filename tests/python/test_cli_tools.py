@@ -1,6 +1,7 @@
 """The harmonic command against fmpy and the transfer function, the report, and errors."""
 
 import html.parser
+import json
 import math
 import xml.etree.ElementTree as ET
 
@@ -155,3 +156,18 @@ def test_a_failed_report_writes_nothing(tmp_path):
     done = cli.run("report", "--out", out, "--fmu-dir", tmp_path / "nowhere")
     assert done.returncode != 0 and len(done.stderr.strip().splitlines()) == 1
     assert list(tmp_path.iterdir()) == []
+
+
+def test_benchmark_runs_and_describes_the_machine(tmp_path):
+    # Only that it runs and reports what it promises; no time is asserted.
+    out = tmp_path / "bench.json"
+    python = cli.ROOT / ".venv" / "bin" / "python"
+    done = cli.run("bench", "--quick", "--fmu-dir", fmus.FMU_DIR, "--out", out, "--python", python)
+    assert done.returncode == 0, done.stderr
+    report = json.loads(out.read_text())
+    assert report["machine"]["cores"] >= 1
+    assert {c["model"] for c in report["cycles"]} == set(oracle.MODELS)
+    for c in report["cycles"]:
+        assert c["cycle_ns"]["median"] > 0 and c["floor_ns"]["median"] > 0
+    assert {r["method"] for r in report["accuracy"]} == {"exact (first-order hold)", "RK4", "Euler"}
+    assert len(report["retune"]) == 4 and len(report["fmpy"]) == 4
