@@ -240,11 +240,6 @@ pub fn liftoff_probability(load: f64, sigma: f64) -> f64 {
     0.5 * libm::erfc(load / (sigma * std::f64::consts::SQRT_2))
 }
 
-/// Index of the output that measures `quantity`.
-pub fn output_of(spec: &Spec, quantity: Quantity) -> Option<usize> {
-    spec.outputs.iter().position(|o| o.quantity == quantity)
-}
-
 /// One ride metric.
 #[derive(Clone, Debug)]
 pub struct Metric {
