@@ -55,23 +55,23 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="542.5" min="0"/>
+    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="542.5"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitchInertia" valueReference="1" description="Pitch moment of inertia of the body" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg.m2" start="1100" min="0"/>
+    <ScalarVariable name="body.pitchInertia" valueReference="1" description="Pitch moment of inertia of the body (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" start="1100"/>
     </ScalarVariable>
-    <ScalarVariable name="front.wheel.mass" valueReference="2" description="Mass of the front wheel" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="40" min="0"/>
+    <ScalarVariable name="front.wheel.mass" valueReference="2" description="Mass of the front wheel (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.wheel.mass" valueReference="3" description="Mass of the rear wheel" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="40" min="0"/>
+    <ScalarVariable name="rear.wheel.mass" valueReference="3" description="Mass of the rear wheel (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="front.distance" valueReference="4" description="Distance a1 from the centre of gravity to the front axle" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="1.4" min="0"/>
+    <ScalarVariable name="front.distance" valueReference="4" description="Distance a1 from the centre of gravity to the front axle (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="1.4"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.distance" valueReference="5" description="Distance a2 from the centre of gravity to the rear axle" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="1.47" min="0"/>
+    <ScalarVariable name="rear.distance" valueReference="5" description="Distance a2 from the centre of gravity to the rear axle (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="1.47"/>
     </ScalarVariable>
     <ScalarVariable name="front.suspension.stiffness" valueReference="6" description="Stiffness of the front suspension" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="10000" min="0"/>

@@ -58,23 +58,23 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="542.5" min="0"/>
+    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="542.5"/>
     </ScalarVariable>
-    <ScalarVariable name="body.rollInertia" valueReference="1" description="Roll moment of inertia of the body" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg.m2" start="820" min="0"/>
+    <ScalarVariable name="body.rollInertia" valueReference="1" description="Roll moment of inertia of the body (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" start="820"/>
     </ScalarVariable>
-    <ScalarVariable name="left.wheel.mass" valueReference="2" description="Mass of the left wheel" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="40" min="0"/>
+    <ScalarVariable name="left.wheel.mass" valueReference="2" description="Mass of the left wheel (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="right.wheel.mass" valueReference="3" description="Mass of the right wheel" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="40" min="0"/>
+    <ScalarVariable name="right.wheel.mass" valueReference="3" description="Mass of the right wheel (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="left.distance" valueReference="4" description="Lateral distance b1 from the centre of gravity to the left wheel" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.7" min="0"/>
+    <ScalarVariable name="left.distance" valueReference="4" description="Lateral distance b1 from the centre of gravity to the left wheel (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="right.distance" valueReference="5" description="Lateral distance b2 from the centre of gravity to the right wheel" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.75" min="0"/>
+    <ScalarVariable name="right.distance" valueReference="5" description="Lateral distance b2 from the centre of gravity to the right wheel (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.75"/>
     </ScalarVariable>
     <ScalarVariable name="left.suspension.stiffness" valueReference="6" description="Stiffness of the left suspension" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="10000" min="0"/>

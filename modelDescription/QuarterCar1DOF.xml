@@ -43,8 +43,8 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="271.25" min="0"/>
+    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="271.25"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.stiffness" valueReference="1" description="Stiffness of the suspension" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="10000" min="0"/>

@@ -46,11 +46,11 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="271.25" min="0"/>
+    <ScalarVariable name="body.mass" valueReference="0" description="Mass of the body (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="271.25"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.mass" valueReference="1" description="Mass of the wheel" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="40" min="0"/>
+    <ScalarVariable name="wheel.mass" valueReference="1" description="Mass of the wheel (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="40"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.stiffness" valueReference="2" description="Stiffness of the suspension" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="10000" min="0"/>

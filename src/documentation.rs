@@ -11,7 +11,8 @@ use crate::simulator::Simulator;
 use crate::spec::{Causality, Spec};
 use crate::system::Mechanics;
 
-fn escape(s: &str) -> String {
+/// Text for HTML content and attribute values.
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 

@@ -5,7 +5,7 @@
 use nalgebra::DVector;
 
 use crate::engine::{Discrete, LANES, Layout, Product, StepCache, panels_for};
-use crate::spec::Spec;
+use crate::spec::{Hold, Spec};
 use crate::system::{Mechanics, Modes, StateSpace};
 
 /// Matrices that follow from the parameters, rebuilt whenever they change.
@@ -47,6 +47,8 @@ pub struct Snapshot {
 #[derive(Clone, Debug)]
 pub struct Simulator {
     spec: &'static Spec,
+    /// Keeps the model table alive while this simulator refers to it.
+    _hold: Hold,
     parameters: Vec<f64>,
     start: Vec<f64>,
     /// `[x, 0…, u]`: the state padded to whole panels (see [`Layout`]), then the inputs.
@@ -70,6 +72,7 @@ impl Simulator {
         let parameters = spec.defaults();
         Simulator {
             spec,
+            _hold: Hold::new(),
             derived: Derived::new(StateSpace::new(spec, &parameters)),
             parameters,
             start: vec![0.0; n],
@@ -226,6 +229,12 @@ impl Simulator {
     /// linearly; afterwards the inputs stand at their values at the new time and the slopes
     /// are zero. On error nothing changes.
     pub fn step(&mut self, h: f64) -> Result<(), String> {
+        self.step_from(self.time, h)
+    }
+
+    /// [`Simulator::step`] from `start`, the master's communication point: equal to the
+    /// present time but for roundoff, so that the time follows the master without drifting.
+    pub fn step_from(&mut self, start: f64, h: f64) -> Result<(), String> {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!("the step size {h} is not a finite positive number"));
         }
@@ -248,7 +257,7 @@ impl Simulator {
             self.sloped = false;
         }
         self.derived.moved();
-        self.time += h;
+        self.time = start + h;
         Ok(())
     }
 

@@ -1,7 +1,7 @@
 //! Everything derived from a [`ModelDef`] once: the parameter list, the outputs, and the
 //! variable table that feeds both the FMI layer and the modelDescription writer.
 
-use std::sync::atomic::{AtomicPtr, Ordering};
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 
 use crate::model::{Bound, Coef, Element, ElementKind, ModelDef, Motion};
 use crate::models;
@@ -11,8 +11,39 @@ use crate::units::Unit;
 /// and unload the FMU for every run (fmpy does) would lose it each time.
 static SPECS: AtomicPtr<Vec<Spec>> = AtomicPtr::new(std::ptr::null_mut());
 
-/// Frees the table when the shared library is unloaded (or the process ends).
+/// How many simulators (each instance and FMU state holds one) refer to the table.
+static HOLDERS: AtomicUsize = AtomicUsize::new(0);
+
+/// A claim on the model table, held by whatever keeps a `&'static Spec`.
+#[derive(Debug)]
+pub struct Hold(());
+
+impl Hold {
+    pub fn new() -> Hold {
+        HOLDERS.fetch_add(1, Ordering::AcqRel);
+        Hold(())
+    }
+}
+
+impl Clone for Hold {
+    fn clone(&self) -> Hold {
+        Hold::new()
+    }
+}
+
+impl Drop for Hold {
+    fn drop(&mut self) {
+        HOLDERS.fetch_sub(1, Ordering::AcqRel);
+    }
+}
+
+/// Frees the table when the shared library is unloaded (or the process ends) — unless
+/// something still holds it (an importer that unloads the library with live instances, or a
+/// thread still stepping at exit), which then keeps a valid table rather than a dangling one.
 extern "C" fn release_specs() {
+    if HOLDERS.load(Ordering::Acquire) != 0 {
+        return;
+    }
     let table = SPECS.swap(std::ptr::null_mut(), Ordering::AcqRel);
     if !table.is_null() {
         drop(unsafe { Box::from_raw(table) });
@@ -186,8 +217,8 @@ impl Spec {
                 }
             };
         }
-        // SAFETY: the table lives until the library is unloaded (see `release_specs`), after
-        // every instance has been freed.
+        // SAFETY: the table lives until the library is unloaded with no `Hold` left (see
+        // `release_specs`); everything that keeps a spec beyond a call holds one.
         unsafe { &*table }
     }
 
@@ -428,15 +459,21 @@ fn outputs(def: &ModelDef) -> Vec<Output> {
 fn variables(spec: &Spec) -> Vec<Variable> {
     let mut vars = Vec::new();
     for (i, p) in spec.parameters.iter().enumerate() {
+        // FMI's min is inclusive: a strictly positive quantity gets no min, its description
+        // states the bound.
+        let (min, description) = match p.bound {
+            Bound::NonNegative => (Some(0.0), p.description.clone()),
+            Bound::Positive => (None, format!("{} (> 0)", p.description)),
+        };
         vars.push(Variable {
             name: p.name.clone(),
-            description: p.description.clone(),
+            description,
             causality: Causality::Parameter,
             variability: Variability::Tunable,
             initial: Some(Initial::Exact),
             unit: p.unit,
             start: Some(p.default),
-            min: Some(0.0),
+            min,
             role: Role::Parameter(i),
             derivative: None,
         });

@@ -129,6 +129,14 @@ impl StateSpace {
     pub fn is_finite(&self) -> bool {
         [&self.a, &self.b, &self.c, &self.d].iter().all(|m| m.iter().all(|x| x.is_finite()))
     }
+
+    /// Whether every free motion decays: all eigenvalues of `A` strictly in the left half
+    /// plane, beyond roundoff. Without it no stationary random response exists.
+    pub fn is_asymptotically_stable(&self) -> bool {
+        let eigenvalues = self.a.complex_eigenvalues();
+        let scale = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        eigenvalues.iter().all(|l| l.re < -1e-9 * scale)
+    }
 }
 
 /// Undamped modes of `K u = ω² M u`, ascending, mass-normalized (`uᵀ M u = I`), each shape
@@ -162,7 +170,14 @@ impl Modes {
         // Roundoff can leave a rigid-body eigenvalue slightly negative.
         let omega: Vec<f64> = order.iter().map(|&k| eigen.eigenvalues[k].max(0.0).sqrt()).collect();
         let modal_damping = shapes.transpose() * &mech.damping * &shapes;
-        let zeta = (0..n).map(|r| modal_damping[(r, r)] / (2.0 * omega[r])).collect();
+        // A rigid-body mode (ω = 0) has no damping ratio: infinite if damped at all, else 0.
+        let zeta = (0..n)
+            .map(|r| match (modal_damping[(r, r)], omega[r]) {
+                (c, w) if w > 0.0 => c / (2.0 * w),
+                (c, _) if c > 0.0 => f64::INFINITY,
+                _ => 0.0,
+            })
+            .collect();
         Modes { omega, zeta, shapes }
     }
 }

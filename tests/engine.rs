@@ -3,26 +3,14 @@
 //! augmented system for long ones, the closed-form free vibration of the one-degree-of-freedom
 //! quarter car, and its closed-form response to a ramp.
 
+mod common;
+
+use common::Lcg;
 use nalgebra::DMatrix;
 use ridefmu::engine::Discrete;
 use ridefmu::simulator::Simulator;
 use ridefmu::spec::Spec;
 use ridefmu::system::StateSpace;
-
-/// A small deterministic generator (tests must be repeatable).
-struct Lcg(u64);
-
-impl Lcg {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Uniform in `[lo, hi)`.
-    fn between(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.uniform()
-    }
-}
 
 /// Defaults scaled by random factors in [0.5, 2), physical dampers and Rayleigh damping on.
 fn random_parameters(spec: &Spec, rng: &mut Lcg) -> Vec<f64> {

@@ -20,11 +20,7 @@ fn running(model: &'static str, name: &str) -> Raw {
 
 /// Steps with a road that moves, and every output after each step.
 fn run(r: &Raw, t0: f64, steps: usize) -> Vec<Vec<u64>> {
-    let road = r.vr(match r.model {
-        "BicycleCar" => "front.road.z",
-        "HalfCar" => "left.road.z",
-        _ => "road.z",
-    });
+    let road = r.vr(first_road(r.model));
     (0..steps)
         .map(|k| {
             let t = t0 + k as f64 * 0.005;
@@ -68,10 +64,19 @@ fn restoring_a_state_replays_bit_for_bit() {
     for model in MODELS {
         let r = running(model, &format!("replay-{model}"));
         run(&r, 0.0, 40);
+        // Saved with an input slope pending: the first step after restoring must use it.
+        let road = [r.vr(first_road(model))];
+        assert_eq!(unsafe { r.lib.fmi2SetRealInputDerivatives(r.c, road.as_ptr(), 1, [1].as_ptr(), [0.7].as_ptr()) }, OK);
         let state = save(&r);
-        let first = run(&r, 0.2, 60);
+        let continue_run = |x: &Raw| {
+            assert_eq!(x.step(0.2, 0.005), OK);
+            let mut bits = vec![x.outputs().iter().map(|v| v.to_bits()).collect::<Vec<_>>()];
+            bits.extend(run(x, 0.205, 60));
+            bits
+        };
+        let first = continue_run(&r);
         assert_eq!(unsafe { r.lib.fmi2SetFMUstate(r.c, state) }, OK);
-        assert_eq!(run(&r, 0.2, 60), first, "{model}: replay differs");
+        assert_eq!(continue_run(&r), first, "{model}: replay differs");
         // Into a fresh instance, through bytes.
         let bytes = serialize(&r, state);
         free(&r, state);
@@ -80,7 +85,7 @@ fn restoring_a_state_replays_bit_for_bit() {
         assert_eq!(status, OK, "{:?}", messages(&fresh.name));
         assert_eq!(unsafe { fresh.lib.fmi2SetFMUstate(fresh.c, restored) }, OK);
         assert_eq!(fresh.get(&["body.mass", "rayleigh.beta", "start.body.z"]), [700.0, 0.03, 0.02]);
-        assert_eq!(run(&fresh, 0.2, 60), first, "{model}: restored in a fresh instance differs");
+        assert_eq!(continue_run(&fresh), first, "{model}: restored in a fresh instance differs");
         // The same state serializes to the same bytes.
         let again = save(&fresh);
         assert_eq!(unsafe { fresh.lib.fmi2SetFMUstate(fresh.c, restored) }, OK);
@@ -155,26 +160,17 @@ fn bad_blobs_are_refused_and_change_nothing() {
     assert_eq!(run(&r, 0.05, 20), run(&twin, 0.05, 20));
 }
 
-/// A small deterministic generator.
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        self.0 >> 17
-    }
-}
-
 #[test]
 fn deserialization_survives_mutated_and_random_bytes() {
     let r = running("QuarterCar2DOF", "fuzz");
+    let twin = running("QuarterCar2DOF", "fuzz-twin");
     run(&r, 0.0, 5);
+    run(&twin, 0.0, 5);
     let state = save(&r);
     let valid = serialize(&r, state);
     free(&r, state);
-    let reference = run(&running("QuarterCar2DOF", "fuzz-reference"), 0.0, 5);
     let mut rng = Lcg(2024);
-    let mut accepted = 0;
+    let (mut accepted, mut unchanged) = (0, 0);
     for case in 0..200_000 {
         let mut blob = valid.clone();
         match case % 5 {
@@ -192,10 +188,10 @@ fn deserialization_survives_mutated_and_random_bytes() {
             }
             _ => blob = (0..rng.next() % 400).map(|_| rng.next() as u8).collect(),
         }
+        unchanged += (blob == valid) as usize;
         let (status, restored) = deserialize(&r, &blob);
         assert!(status == OK || status == ERROR, "status {status}");
         if status == OK {
-            // Only an unchanged blob may pass (a flip back, or a same-value write).
             assert_eq!(blob, valid, "a damaged blob was accepted");
             accepted += 1;
             free(&r, restored);
@@ -203,8 +199,8 @@ fn deserialization_survives_mutated_and_random_bytes() {
             assert!(restored.is_null());
         }
     }
-    assert!(accepted < 200_000 / 20);
-    // The instance is unharmed.
-    let fresh = running("QuarterCar2DOF", "fuzz-after");
-    assert_eq!(run(&fresh, 0.0, 5), reference);
+    // Exactly the blobs that came out unchanged (an append of nothing, a same-value write).
+    assert_eq!(accepted, unchanged);
+    // The instance that saw all of that carries on like its twin.
+    assert_eq!(run(&r, 0.025, 20), run(&twin, 0.025, 20));
 }

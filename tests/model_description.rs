@@ -3,7 +3,8 @@
 
 mod common;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::process::Command;
 
 use common::*;
 use ridefmu::model_description::model_description;
@@ -31,11 +32,25 @@ fn packaged_fmus_carry_the_committed_description() {
 }
 
 #[test]
-fn generation_is_reproducible_and_guids_are_distinct() {
-    let mut guids: Vec<&str> = Spec::all().iter().map(|s| s.guid.as_str()).collect();
-    for spec in Spec::all() {
-        assert_eq!(model_description(spec), model_description(spec));
+fn two_runs_of_the_generator_write_the_same_bytes() {
+    let runs: Vec<PathBuf> = (0..2)
+        .map(|k| {
+            let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("descriptions-{}-{k}", std::process::id()));
+            let status = Command::new(env!("CARGO_BIN_EXE_ridefmu")).arg("model-descriptions").arg("--out").arg(&out).output().unwrap();
+            assert!(status.status.success());
+            out
+        })
+        .collect();
+    for model in MODELS {
+        let read = |dir: &Path| std::fs::read(dir.join(format!("{model}.xml"))).unwrap();
+        assert_eq!(read(&runs[0]), read(&runs[1]), "{model}");
+        assert_eq!(read(&runs[0]), read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription")), "{model}");
     }
+}
+
+#[test]
+fn guids_are_distinct() {
+    let mut guids: Vec<&str> = Spec::all().iter().map(|s| s.guid.as_str()).collect();
     guids.sort();
     guids.dedup();
     assert_eq!(guids.len(), Spec::all().len());

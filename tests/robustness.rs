@@ -9,23 +9,6 @@ use std::ffi::CString;
 use common::*;
 use fmi_sys::fmi2 as sys;
 
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        self.0 >> 17
-    }
-
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-
-    fn chance(&mut self, percent: u64) -> bool {
-        self.below(100) < percent
-    }
-}
-
 /// The states of FMI 2.0's calling-sequence diagrams (§3.2.3 and §4.2.4) that a well-behaved
 /// synchronous FMU visits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -46,6 +29,9 @@ fn allowed(function: &str, s: S, cs: bool) -> bool {
     let any = true;
     match function {
         "SetDebugLogging" | "Reset" | "GetFMUstate" | "SetFMUstate" => any,
+        "CancelStep" => false,
+        "GetRealStatus" => cs && matches!(s, StepComplete | Terminated),
+        "GetNominalsOfContinuousStates" => !cs && s != StepComplete,
         "SetupExperiment" | "EnterInitializationMode" => s == Instantiated,
         "ExitInitializationMode" => s == Initialization,
         "Terminate" => matches!(s, StepComplete | Event | Continuous),
@@ -76,14 +62,6 @@ impl Subject {
     }
 }
 
-fn first_road(model: &str) -> &'static str {
-    match model {
-        "BicycleCar" => "front.road.z",
-        "HalfCar" => "left.road.z",
-        _ => "road.z",
-    }
-}
-
 /// One random call with valid or invalid arguments. Returns its name, whether the arguments
 /// were valid, the state and time it leads to when accepted, and the status it returned.
 fn random_call(x: &mut Subject, rng: &mut Lcg, s: S, t: f64) -> (&'static str, bool, S, f64, sys::fmi2Status) {
@@ -94,8 +72,10 @@ fn random_call(x: &mut Subject, rng: &mut Lcg, s: S, t: f64) -> (&'static str, b
     let valid = rng.chance(75);
     let after_init = if cs { StepComplete } else { Event };
     let mut scratch = vec![0.0; n + 1];
+    // Every function on every instance: a Model Exchange call on a Co-Simulation instance
+    // (and the reverse) is part of the abuse.
     unsafe {
-        match rng.below(19) {
+        match rng.below(27) {
             0 => {
                 let name = CString::new(if valid { "logAll" } else { "logNothing" }).unwrap();
                 ("SetDebugLogging", valid, s, t, lib.fmi2SetDebugLogging(c, rng.below(2) as i32, 1, [name.as_ptr()].as_ptr()))
@@ -116,43 +96,42 @@ fn random_call(x: &mut Subject, rng: &mut Lcg, s: S, t: f64) -> (&'static str, b
                 let value = if valid { 0.001 * rng.below(10) as f64 } else { f64::NAN };
                 ("SetReal", valid, s, t, lib.fmi2SetReal(c, [road].as_ptr(), 1, [value].as_ptr()))
             }
-            9 if cs => {
+            9 => {
                 let h = 0.001 * (1 + rng.below(20)) as f64;
                 let at = if valid { t } else { t + 1.0 };
                 ("DoStep", valid, s, t + h, lib.fmi2DoStep(c, at, h, 1))
             }
-            9 => {
+            10 => {
                 let time = if valid { t + 0.01 } else { f64::INFINITY };
                 ("SetTime", valid, s, time, lib.fmi2SetTime(c, time))
             }
-            10 if cs => {
+            11 => {
                 let order = if valid { 1 } else { 2 };
                 ("SetRealInputDerivatives", valid, s, t, lib.fmi2SetRealInputDerivatives(c, [road].as_ptr(), 1, [order].as_ptr(), [0.1].as_ptr()))
             }
-            10 => {
+            12 => {
                 let nx = if valid { n } else { n + 1 };
                 ("SetContinuousStates", valid, s, t, lib.fmi2SetContinuousStates(c, scratch.as_ptr(), nx))
             }
-            11 if cs => {
+            13 => {
                 let order = if valid { 1 + rng.below(3) as i32 } else { 9 };
                 ("GetRealOutputDerivatives", valid, s, t, lib.fmi2GetRealOutputDerivatives(c, [output].as_ptr(), 1, [order].as_ptr(), scratch.as_mut_ptr()))
             }
-            11 => ("EnterEventMode", true, Event, t, lib.fmi2EnterEventMode(c)),
-            12 if cs => ("GetReal", true, s, t, lib.fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut())),
-            12 => ("EnterContinuousTimeMode", true, Continuous, t, lib.fmi2EnterContinuousTimeMode(c)),
-            13 if !cs => {
+            14 => ("EnterEventMode", true, Event, t, lib.fmi2EnterEventMode(c)),
+            15 => ("EnterContinuousTimeMode", true, Continuous, t, lib.fmi2EnterContinuousTimeMode(c)),
+            16 => {
                 let mut info = sys::fmi2EventInfo::default();
                 ("NewDiscreteStates", true, s, t, lib.fmi2NewDiscreteStates(c, &mut info))
             }
-            14 if !cs => {
+            17 => {
                 let nx = if valid { n } else { n - 1 };
                 ("GetDerivatives", valid, s, t, lib.fmi2GetDerivatives(c, scratch.as_mut_ptr(), nx))
             }
-            15 if !cs => {
+            18 => {
                 let (mut enter, mut terminate) = (1, 1);
                 ("CompletedIntegratorStep", true, s, t, lib.fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate))
             }
-            13..=15 => {
+            19 | 20 => {
                 let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
                 let status = lib.fmi2GetFMUstate(c, &mut state);
                 if status == OK {
@@ -160,18 +139,23 @@ fn random_call(x: &mut Subject, rng: &mut Lcg, s: S, t: f64) -> (&'static str, b
                 }
                 ("GetFMUstate", true, s, t, status)
             }
-            16 if !x.saved.is_empty() => {
+            21 if !x.saved.is_empty() => {
                 // The saved calling-sequence state and time come back with the state.
                 let (state, saved_s, saved_t) = x.saved[rng.below(x.saved.len() as u64) as usize];
                 ("SetFMUstate", true, saved_s, saved_t, lib.fmi2SetFMUstate(c, state))
             }
-            16 | 17 => {
+            21 | 22 => {
                 let known = if valid { road } else { mass };
                 let status = lib.fmi2GetDirectionalDerivative(c, [output].as_ptr(), 1, [known].as_ptr(), 1, [1.0].as_ptr(), scratch.as_mut_ptr());
                 ("GetDirectionalDerivative", valid, s, t, status)
             }
-            _ if cs => ("GetReal", true, s, t, lib.fmi2GetReal(c, [output].as_ptr(), 1, scratch.as_mut_ptr())),
-            _ => ("GetContinuousStates", true, s, t, lib.fmi2GetContinuousStates(c, scratch.as_mut_ptr(), n)),
+            23 => ("GetContinuousStates", true, s, t, lib.fmi2GetContinuousStates(c, scratch.as_mut_ptr(), n)),
+            24 => {
+                let mut time = 0.0;
+                ("GetRealStatus", true, s, t, lib.fmi2GetRealStatus(c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut time))
+            }
+            25 => ("GetNominalsOfContinuousStates", true, s, t, lib.fmi2GetNominalsOfContinuousStates(c, scratch.as_mut_ptr(), n)),
+            _ => ("CancelStep", true, s, t, lib.fmi2CancelStep(c)),
         }
     }
 }

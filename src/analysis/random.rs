@@ -43,14 +43,16 @@ pub fn wheel_force_response(spec: &Spec, parameters: &[f64], s0: f64) -> Result<
     let modal_forces = &inverse_square * u.transpose() * &force_density * u * &inverse_square;
 
     let ss = StateSpace::new(spec, parameters);
+    if !ss.is_asymptotically_stable() {
+        return Err(undamped(spec));
+    }
     let mut bf = DMatrix::zeros(2 * n, forces.len());
     for (j, g) in forces.iter().enumerate() {
         for i in 0..n {
             bf[(n + i, j)] = g[i] / mech.mass[i];
         }
     }
-    let p = lyapunov::continuous(&ss.a, &(&bf * bf.transpose() * s0))
-        .ok_or("the system has no stationary response (an undamped or rigid-body mode)")?;
+    let p = lyapunov::continuous(&ss.a, &(&bf * bf.transpose() * s0)).ok_or_else(|| undamped(spec))?;
     Ok((0..n)
         .map(|i| MeanSquare {
             coordinate: spec.states[i].0.clone(),
@@ -60,4 +62,13 @@ pub fn wheel_force_response(spec: &Spec, parameters: &[f64], s0: f64) -> Result<
             exact: p[(i, i)],
         })
         .collect())
+}
+
+/// Why a random response has no stationary value.
+pub fn undamped(spec: &Spec) -> String {
+    format!(
+        "{} has a mode that does not decay (no damping reaches it, or a rigid-body mode): its response to \
+         white noise grows without bound",
+        spec.def.name
+    )
 }

@@ -80,8 +80,13 @@ impl Rms {
 }
 
 impl Ride {
-    /// `coherent` makes every track carry the same profile.
-    pub fn new(spec: &Spec, parameters: &[f64], gd: f64, speed: f64, coherent: bool, max_frequency: Option<f64>) -> Ride {
+    /// `coherent` makes every track carry the same profile. A model whose free motions do not
+    /// all decay has no stationary response and is refused.
+    pub fn new(spec: &Spec, parameters: &[f64], gd: f64, speed: f64, coherent: bool, max_frequency: Option<f64>) -> Result<Ride, String> {
+        let state_space = StateSpace::new(spec, parameters);
+        if !state_space.is_asymptotically_stable() {
+            return Err(super::random::undamped(spec));
+        }
         let delays = spec.road_delays(parameters, speed);
         let mut groups: Vec<Vec<(usize, f64)>> = Vec::new();
         let mut tracks: Vec<usize> = Vec::new();
@@ -114,13 +119,7 @@ impl Ride {
         }
         breakpoints.sort_by(f64::total_cmp);
         breakpoints.dedup();
-        Ride {
-            state_space: StateSpace::new(spec, parameters),
-            intensity: velocity_intensity(gd, speed),
-            groups,
-            max_omega,
-            breakpoints,
-        }
+        Ok(Ride { state_space, intensity: velocity_intensity(gd, speed), groups, max_omega, breakpoints })
     }
 
     /// Transfer functions from each road's velocity to every output at `omega`:

@@ -11,6 +11,7 @@ use ridefmu::analysis::harmonic::response;
 use ridefmu::analysis::random::wheel_force_response;
 use ridefmu::analysis::ride::{self, Rms};
 use ridefmu::analysis::weighting::comfort;
+use ridefmu::documentation::escape;
 use ridefmu::loader::{Fmu, Instance};
 use ridefmu::spec::Spec;
 use ridefmu::system::StateSpace;
@@ -110,10 +111,6 @@ struct Section {
     tables: Vec<Table>,
     /// File name under `figures/` and caption.
     figures: Vec<(String, String)>,
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 fn parameters(case: &Case) -> Result<(&'static Spec, Vec<(String, f64)>, Vec<f64>), String> {
@@ -291,8 +288,8 @@ fn ride_section() -> Result<Section, String> {
         let parameters = spec.defaults();
         let mut rows = Vec::new();
         for (class, gd) in &ride::ROAD_CLASSES[..5] {
-            let white = ride::metrics(spec, &parameters, &ride::Ride::new(spec, &parameters, *gd, SPEED, false, None));
-            let limited = ride::metrics(spec, &parameters, &ride::Ride::new(spec, &parameters, *gd, SPEED, false, Some(max_frequency)));
+            let white = ride::metrics(spec, &parameters, &ride::Ride::new(spec, &parameters, *gd, SPEED, false, None)?);
+            let limited = ride::metrics(spec, &parameters, &ride::Ride::new(spec, &parameters, *gd, SPEED, false, Some(max_frequency))?);
             let show = |r: Rms| r.value().map_or("unbounded".to_string(), |v| sci(v, 3));
             let body = white.iter().find(|m| m.name == "body.a").expect("every model has body.a");
             let wk = body.rms_wk.and_then(Rms::value);

@@ -15,7 +15,7 @@ pub struct Road {
 
 pub fn compute(spec: &'static Spec, parameters: &[f64], road: &Road) -> Result<Vec<Metric>, String> {
     let gd = ride::road_class(&road.class)?;
-    let model = Ride::new(spec, parameters, gd, road.speed, road.coherent, road.max_frequency);
+    let model = Ride::new(spec, parameters, gd, road.speed, road.coherent, road.max_frequency)?;
     Ok(ride::metrics(spec, parameters, &model))
 }
 

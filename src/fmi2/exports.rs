@@ -14,21 +14,24 @@ unsafe fn text<'a>(s: fmi2String) -> Option<Cow<'a, str>> {
     (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_string_lossy())
 }
 
-/// An array argument of `n` values; NULL is accepted only for `n == 0`.
-unsafe fn array<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
-    match (n, ptr.is_null()) {
-        (0, _) => Ok(&[]),
+/// Whether `n` values of `T` at `ptr` can be an array argument: NULL only for `n == 0`, and
+/// no more bytes than a Rust slice may span.
+fn check_array<T>(null: bool, n: usize, what: &str) -> Result<bool, String> {
+    match (n, null) {
+        (0, _) => Ok(false),
         (_, true) => Err(format!("{what} is NULL but its length is {n}")),
-        _ => Ok(unsafe { std::slice::from_raw_parts(ptr, n) }),
+        _ if n > isize::MAX as usize / size_of::<T>().max(1) => Err(format!("{what} has an impossible length {n}")),
+        _ => Ok(true),
     }
 }
 
+/// An array argument of `n` values.
+unsafe fn array<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    Ok(if check_array::<T>(ptr.is_null(), n, what)? { unsafe { std::slice::from_raw_parts(ptr, n) } } else { &[] })
+}
+
 unsafe fn array_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
-    match (n, ptr.is_null()) {
-        (0, _) => Ok(&mut []),
-        (_, true) => Err(format!("{what} is NULL but its length is {n}")),
-        _ => Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) }),
-    }
+    Ok(if check_array::<T>(ptr.is_null(), n, what)? { unsafe { std::slice::from_raw_parts_mut(ptr, n) } } else { &mut [] })
 }
 
 unsafe fn out<'a, T>(ptr: *mut T, what: &str) -> Result<&'a mut T, String> {
@@ -97,14 +100,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let name = text(instanceName);
         let guid = text(fmuGUID);
         Instance::instantiate(name.as_deref(), fmuType, guid.as_deref(), functions.as_ref(), boolean(loggingOn))
+            .inspect_err(|refusal| refusal.report())
     });
     match created {
         Ok(Ok(instance)) => Box::into_raw(instance).cast(),
-        Ok(Err(refusal)) => {
-            refusal.report();
-            std::ptr::null_mut()
-        }
-        Err(_) => std::ptr::null_mut(),
+        _ => std::ptr::null_mut(),
     }
 }
 
@@ -393,7 +393,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // Only an asynchronous step in progress can be canceled; this FMU has none.
-    unsafe { with(c, "fmi2CancelStep", Allowed::of(&[]), String::new, |_| Ok(fmi2OK)) }
+    unsafe { with(c, "fmi2CancelStep", CANCELING, String::new, |_| Ok(fmi2OK)) }
 }
 
 /// A status this synchronous FMU cannot provide: `fmi2Discard`, as the standard asks.

@@ -37,15 +37,24 @@ impl State {
         1 << self as u8
     }
 
-    pub fn from_u8(k: u8) -> Option<State> {
-        use State::*;
-        [Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated, Fatal].get(k as usize).copied()
+    /// A state that an FMU state saved by an instance of `interface` may carry back.
+    pub fn from_u8(k: u8, interface: Interface) -> Option<State> {
+        let state = [Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated].get(k as usize).copied()?;
+        let foreign = match interface {
+            Interface::CoSimulation => matches!(state, EventMode | ContinuousTimeMode),
+            Interface::ModelExchange => state == StepComplete,
+        };
+        (!foreign).then_some(state)
     }
 }
 
-/// A set of states in which a function may be called.
+/// Where a function may be called: a set of states, and for the functions of one interface,
+/// that interface.
 #[derive(Clone, Copy)]
-pub struct Allowed(u8);
+pub struct Allowed {
+    states: u8,
+    only: Option<Interface>,
+}
 
 impl Allowed {
     pub const fn of(states: &[State]) -> Allowed {
@@ -55,19 +64,19 @@ impl Allowed {
             bits |= states[i].bit();
             i += 1;
         }
-        Allowed(bits)
+        Allowed { states: bits, only: None }
     }
 
-    fn contains(self, state: State) -> bool {
-        self.0 & state.bit() != 0
+    /// The same states, for a function of one interface only.
+    pub const fn only(self, interface: Interface) -> Allowed {
+        Allowed { only: Some(interface), ..self }
     }
 }
 
 use State::*;
 
 // The calling-sequence tables of FMI 2.0 (§3.2.3 Model Exchange, §4.2.4 Co-Simulation),
-// restricted to the states above. A state of one interface never occurs in the other, so one
-// mask serves both.
+// restricted to the states above.
 pub const ANY_LIVE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated]);
 pub const INSTANTIATED: Allowed = Allowed::of(&[Instantiated]);
 pub const INITIALIZING: Allowed = Allowed::of(&[InitializationMode]);
@@ -75,15 +84,18 @@ pub const GETTABLE: Allowed = Allowed::of(&[InitializationMode, StepComplete, Ev
 pub const SETTABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode]);
 pub const TERMINABLE: Allowed = Allowed::of(&[StepComplete, EventMode, ContinuousTimeMode]);
 pub const FREEABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated, Fatal]);
-pub const STEPPING: Allowed = Allowed::of(&[StepComplete]);
-pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
-pub const INPUT_DERIVATIVES: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
-pub const OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated]);
-pub const EVENT: Allowed = Allowed::of(&[EventMode]);
-pub const EVENT_OR_CONTINUOUS: Allowed = Allowed::of(&[EventMode, ContinuousTimeMode]);
-pub const CONTINUOUS: Allowed = Allowed::of(&[ContinuousTimeMode]);
-pub const MODEL_GETTABLE: Allowed = Allowed::of(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated]);
-pub const NOMINALS: Allowed = Allowed::of(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated]);
+const CS: Interface = Interface::CoSimulation;
+const ME: Interface = Interface::ModelExchange;
+pub const STEPPING: Allowed = Allowed::of(&[StepComplete]).only(CS);
+pub const CANCELING: Allowed = Allowed::of(&[]).only(CS);
+pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]).only(CS);
+pub const INPUT_DERIVATIVES: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]).only(CS);
+pub const OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated]).only(CS);
+pub const EVENT: Allowed = Allowed::of(&[EventMode]).only(ME);
+pub const EVENT_OR_CONTINUOUS: Allowed = Allowed::of(&[EventMode, ContinuousTimeMode]).only(ME);
+pub const CONTINUOUS: Allowed = Allowed::of(&[ContinuousTimeMode]).only(ME);
+pub const MODEL_GETTABLE: Allowed = Allowed::of(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated]).only(ME);
+pub const NOMINALS: Allowed = Allowed::of(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated]).only(ME);
 
 const MAGIC: u64 = 0x7269_6465_666d_7532; // "ridefmu2"
 
@@ -260,7 +272,13 @@ impl Instance {
             if self.logger.enabled & (1 << Category::Calls as u8) != 0 {
                 self.log(fmi2OK, Category::Calls, &format!("{function}({})", arguments()));
             }
-            if !allowed.contains(self.state) {
+            if let Some(interface) = allowed.only.filter(|i| *i != self.interface) {
+                return Err(format!(
+                    "illegal call sequence: {function} is a {interface:?} function and this is a {:?} instance",
+                    self.interface
+                ));
+            }
+            if allowed.states & self.state.bit() == 0 {
                 return Err(format!(
                     "illegal call sequence: {function} is not allowed in state {:?} of a {:?} instance",
                     self.state, self.interface
@@ -490,8 +508,7 @@ impl Instance {
                 return Err(format!("a step from {current} by {h} ends past stopTime = {stop}"));
             }
         }
-        self.sim.step(h)?;
-        self.sim.set_time(end);
+        self.sim.step_from(current, h)?;
         Ok(fmi2OK)
     }
 

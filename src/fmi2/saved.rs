@@ -118,7 +118,7 @@ impl SavedState {
         if saved_interface != interface {
             return Err(format!("the state was saved by a {saved_interface:?} instance, this one is {interface:?}"));
         }
-        let state = State::from_u8(r.u8()?).ok_or("unknown calling-sequence state in the serialized state")?;
+        let state = State::from_u8(r.u8()?, interface).ok_or("the serialized state holds a calling-sequence state this interface does not have")?;
         let has_stop = r.u8()? != 0;
         let stop = r.f64()?;
         let mut vector = || -> Result<Vec<f64>, String> {

@@ -61,13 +61,7 @@ impl Fmu {
             .read_to_string(&mut xml)
             .map_err(|e| fail("unreadable modelDescription.xml", &e))?;
         let (model_name, guid, identifier, variables) = parse(&xml).map_err(|e| fail("modelDescription.xml", &e))?;
-        static OPENED: AtomicUsize = AtomicUsize::new(0);
-        let folder = std::env::temp_dir().join(format!(
-            "ridefmu-{}-{}",
-            std::process::id(),
-            OPENED.fetch_add(1, Ordering::Relaxed)
-        ));
-        std::fs::create_dir_all(&folder).map_err(|e| fail("cannot create a temporary folder", &e))?;
+        let folder = private_folder().map_err(|e| fail("cannot create a temporary folder", &e))?;
         let binary = folder.join(format!("{identifier}.so"));
         let mut bytes = Vec::new();
         archive
@@ -121,6 +115,22 @@ impl Drop for Fmu {
     fn drop(&mut self) {
         // The mapped library stays valid after its file is unlinked.
         let _ = std::fs::remove_dir_all(&self.folder);
+    }
+}
+
+/// A new folder only this user can enter: the binary loaded from it must be the one unpacked,
+/// so an existing folder of that name (someone else's) is never reused.
+fn private_folder() -> std::io::Result<PathBuf> {
+    use std::os::unix::fs::DirBuilderExt;
+    static OPENED: AtomicUsize = AtomicUsize::new(0);
+    loop {
+        let k = OPENED.fetch_add(1, Ordering::Relaxed);
+        let folder = std::env::temp_dir().join(format!("ridefmu-{}-{k}", std::process::id()));
+        match std::fs::DirBuilder::new().mode(0o700).create(&folder) {
+            Ok(()) => return Ok(folder),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(e),
+        }
     }
 }
 

@@ -14,8 +14,3 @@ pub const ALL: [&ModelDef; 4] = [
     &bicycle_car::MODEL,
     &half_car::MODEL,
 ];
-
-/// The model of that name, if it is one of ours.
-pub fn find(name: &str) -> Option<&'static ModelDef> {
-    ALL.into_iter().find(|m| m.name == name)
-}

@@ -12,6 +12,38 @@ use fmi_sys::fmi2 as sys;
 
 pub const MODELS: [&str; 4] = ["QuarterCar1DOF", "QuarterCar2DOF", "BicycleCar", "HalfCar"];
 
+/// A small deterministic generator: tests must be repeatable.
+pub struct Lcg(pub u64);
+
+impl Lcg {
+    pub fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 >> 11
+    }
+
+    pub fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+
+    pub fn chance(&mut self, percent: u64) -> bool {
+        self.below(100) < percent
+    }
+
+    /// Uniform in `[lo, hi)`.
+    pub fn between(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * (self.next() as f64 / (1u64 << 53) as f64)
+    }
+}
+
+/// The elevation input of a model's first road.
+pub fn first_road(model: &str) -> &'static str {
+    match model {
+        "BicycleCar" => "front.road.z",
+        "HalfCar" => "left.road.z",
+        _ => "road.z",
+    }
+}
+
 /// The folder with every model packaged, made once per test binary by `ridefmu package`
 /// (or handed down by a parent test process in `RIDEFMU_TEST_FMU_DIR`).
 pub fn fmu_dir() -> &'static Path {

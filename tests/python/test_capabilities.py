@@ -125,7 +125,9 @@ def test_directional_derivatives_match_central_differences(model):
         fmu.setReal([vr[i] for i in inputs], list(u))
         return np.array(fmu.getReal([vr[k] for k in unknowns]))
 
-    delta = 1e-4
+    # The model is linear, so central differences are exact for any step: a unit step leaves
+    # only the roundoff of evaluating the outputs, a few ulp of their size.
+    delta = 1.0
     for j, known in enumerate(states + inputs):
         seed = np.zeros(n + len(inputs))
         seed[j] = delta
@@ -134,10 +136,8 @@ def test_directional_derivatives_match_central_differences(model):
         central = (plus - minus) / (2 * delta)
         evaluate(x0, u0)
         exact = np.array(fmu.getDirectionalDerivative([vr[k] for k in unknowns], [vr[known]], [1.0]))
-        # The model is linear: central differences are exact but for the roundoff of the
-        # difference, eps |y| / delta with |y| up to |J| delta plus the unperturbed value.
         scale = np.abs(plus).max() + np.abs(minus).max()
-        np.testing.assert_allclose(exact, central, rtol=0, atol=1e4 * np.finfo(float).eps * scale / delta, err_msg=known)
+        np.testing.assert_allclose(exact, central, rtol=0, atol=64 * np.finfo(float).eps * scale / delta, err_msg=known)
     fmu.terminate()
     fmu.freeInstance()
 
@@ -148,10 +148,11 @@ def free_vibration(model, fmi_type, **kw):
                              output_interval=0.01, **kw)
 
 
-# CVode controls the local error to its relative tolerance (and the same absolute tolerance on
-# the unit nominals); over these 4 s runs the global error grows to some thousands of times
-# it, so the exact Co-Simulation answer must lie within 1e4 rtol of the range — and move closer
-# as the tolerance tightens.
+# CVode controls only its local error (relative tolerance, and the same absolute tolerance on
+# the unit nominals); its global error has no a-priori bound. Measured over these runs it is a
+# few thousand times rtol, so the test asks for agreement within 1e4 rtol of the range, and —
+# the evidence that the gap is the solver's and not the FMU's — that it shrinks at least a
+# hundredfold when rtol shrinks ten-thousandfold.
 CVODE_RTOL = 1e-10
 AGREEMENT = 1e4 * CVODE_RTOL
 

@@ -55,8 +55,10 @@ def test_harmonic_runs_equal_fmpy_and_settle_on_the_transfer_function(model, wav
         assert o["amplitude"] == pytest.approx(abs(gk) * out["amplitude"], rel=1e-9), name
         assert math.remainder(o["phase"] - np.angle(gk), 2 * math.pi) == pytest.approx(0, abs=1e-9), name
         if name == "body.z" or name.endswith("wheel.z") or name in ("body.pitch", "body.roll"):
-            # Held inputs cost (w h)^2 / 24 in amplitude; 30 s leaves e^-14 of the transient.
-            assert o["tail_amplitude"] == pytest.approx(o["amplitude"], rel=5e-3), name
+            # Held inputs cost (w h)^2 / 24 in amplitude; 30 s leaves e^-14 of the transient,
+            # and the fit over the last quarter adds roundoff.
+            bound = (omega * out["step"]) ** 2 / 24 + 1e-5
+            assert o["tail_amplitude"] == pytest.approx(o["amplitude"], rel=bound), name
     if delay:
         assert out["delays"][1] == pytest.approx((1.4 + 1.47) / (50 / 3.6), rel=1e-15)
 

@@ -6,8 +6,10 @@ import math
 
 import fmpy
 import numpy as np
+import pytest
 
 import fmus
+import oracle
 
 H = 0.001
 BETA = 0.005          # s: zeta1 = 0.015, zeta2 = 0.16, so the body mode rings for a minute
@@ -39,3 +41,6 @@ def test_zero_crossings_give_the_damped_frequency_of_mode_one():
           f"resolution {resolution:.1e}")
     assert abs(measured / expected - 1) <= resolution
     assert np.ptp(spacing) <= 4 * delta
+    # And the FMU's modal values are the independent eigenvalue oracle's.
+    w, z, _ = oracle.Model("QuarterCar2DOF", oracle.parameters("QuarterCar2DOF", **{"rayleigh.beta": BETA})).modes()
+    assert expected == pytest.approx(w[0] * math.sqrt(1 - z[0] ** 2), rel=1e-12)

@@ -56,7 +56,10 @@ def test_steady_state_amplitudes_equal_the_transfer_function(model, wavelength):
         # The fit leaves the e^-12 transient and roundoff: 1e-4 is far above both.
         assert got == pytest.approx(exact, rel=1e-4), f"{name}: {got} vs sampled-system {exact}"
         if name == "body.z" or name.endswith("wheel.z"):
-            assert got == pytest.approx(smooth, rel=5e-3), f"{name}: {got} vs |G| Y = {smooth}"
+            # The staircase's fundamental is sinc(w h / 2) = 1 - (w h)^2 / 24 of the sine; the
+            # fit adds the decayed transient and roundoff (1e-5). Far inside the 0.5 % asked.
+            bound = (omega * H) ** 2 / 24 + 1e-5
+            assert got == pytest.approx(smooth, rel=bound), f"{name}: {got} vs |G| Y = {smooth}"
 
 
 def sampled_response(m, names, omega):

@@ -90,6 +90,9 @@ def test_sample_variances_match_the_discrete_lyapunov_solution(model, h, duratio
 
 @pytest.mark.parametrize("model", oracle.MODELS)
 def test_discrete_lyapunov_tends_to_the_continuous_solution(model):
+    """The theory the run above is judged by (scipy's, not the FMU's): sampled white noise
+    gives the continuous mean squares of the thesis as the step shrinks, so an FMU run at a
+    small step estimates them."""
     m = oracle.Model(model, oracle.parameters(model))
     n = m.n
     exact = np.diag(continuous_covariance(m))[:n]
