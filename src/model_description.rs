@@ -73,35 +73,34 @@ fn write(w: &mut Writer<Vec<u8>>, spec: &'static Spec) -> std::io::Result<()> {
         .write_inner_content(|w| {
             let c = &CAPABILITIES;
             let max_order = c.max_output_derivative_order.to_string();
+            // Both interface elements: identifier first, then their own flags, then these.
+            let shared = [
+                ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                ("canNotUseMemoryManagementFunctions", "true"),
+                ("canGetAndSetFMUstate", flag(c.can_get_and_set_fmu_state)),
+                ("canSerializeFMUstate", flag(c.can_serialize_fmu_state)),
+                ("providesDirectionalDerivative", flag(c.provides_directional_derivative)),
+            ];
+            let mut interface = |element: &str, own: &[(&str, &str)]| {
+                w.create_element(element)
+                    .with_attributes([("modelIdentifier", spec.def.name), ("needsExecutionTool", "false")])
+                    .with_attributes(own.iter().copied())
+                    .with_attributes(shared)
+                    .write_empty()
+                    .map(|_| ())
+            };
             if c.model_exchange {
-                w.create_element("ModelExchange")
-                    .with_attributes([
-                        ("modelIdentifier", spec.def.name),
-                        ("needsExecutionTool", "false"),
-                        ("completedIntegratorStepNotNeeded", "true"),
-                        ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                        ("canNotUseMemoryManagementFunctions", "true"),
-                        ("canGetAndSetFMUstate", flag(c.can_get_and_set_fmu_state)),
-                        ("canSerializeFMUstate", flag(c.can_serialize_fmu_state)),
-                        ("providesDirectionalDerivative", flag(c.provides_directional_derivative)),
-                    ])
-                    .write_empty()?;
+                interface("ModelExchange", &[("completedIntegratorStepNotNeeded", "true")])?;
             }
-            w.create_element("CoSimulation")
-                .with_attributes([
-                    ("modelIdentifier", spec.def.name),
-                    ("needsExecutionTool", "false"),
+            interface(
+                "CoSimulation",
+                &[
                     ("canHandleVariableCommunicationStepSize", flag(c.can_handle_variable_communication_step_size)),
                     ("canInterpolateInputs", flag(c.can_interpolate_inputs)),
                     ("maxOutputDerivativeOrder", max_order.as_str()),
                     ("canRunAsynchronuously", "false"),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                    ("canNotUseMemoryManagementFunctions", "true"),
-                    ("canGetAndSetFMUstate", flag(c.can_get_and_set_fmu_state)),
-                    ("canSerializeFMUstate", flag(c.can_serialize_fmu_state)),
-                    ("providesDirectionalDerivative", flag(c.provides_directional_derivative)),
-                ])
-                .write_empty()?;
+                ],
+            )?;
             write_units(w, spec)?;
             w.create_element("LogCategories").write_inner_content(|w| {
                 for (name, description) in LOG_CATEGORIES {
