@@ -56,7 +56,6 @@ pub struct Simulator {
     layout: Layout,
     /// Input slopes `u̇` over the coming step (first-order hold); zero after each step.
     du: Vec<f64>,
-    sloped: bool,
     /// The next state, swapped with `x` after a step.
     next: Vec<[f64; LANES]>,
     time: f64,
@@ -79,7 +78,6 @@ impl Simulator {
             z: vec![0.0; Layout { states: n, inputs: m }.len()],
             layout: Layout { states: n, inputs: m },
             du: vec![0.0; m],
-            sloped: false,
             next: vec![[0.0; LANES]; panels_for(n)],
             time: 0.0,
             modes: None,
@@ -127,9 +125,7 @@ impl Simulator {
 
     /// Sets the start value of state `i` and the state itself (the model has not moved yet).
     pub fn set_start(&mut self, i: usize, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err(format!("start.{} = {value} is not finite", self.spec.states[i].0));
-        }
+        finite(value, || format!("start.{}", self.spec.states[i].0))?;
         self.start[i] = value;
         self.z[i] = value;
         self.derived.moved();
@@ -142,8 +138,8 @@ impl Simulator {
 
     /// Replaces the whole state vector (Model Exchange's fmi2SetContinuousStates).
     pub fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-            return Err(format!("state {} ({}) = {} is not finite", i, self.spec.states[i].0, x[i]));
+        for (i, &v) in x.iter().enumerate() {
+            finite(v, || format!("state {i} ({})", self.spec.states[i].0))?;
         }
         self.z[..x.len()].copy_from_slice(x);
         self.derived.moved();
@@ -159,9 +155,7 @@ impl Simulator {
     }
 
     pub fn set_input(&mut self, i: usize, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err(format!("{} = {value} is not finite", self.spec.inputs[i].0));
-        }
+        finite(value, || self.spec.inputs[i].0.clone())?;
         self.z[self.layout.input_offset() + i] = value;
         self.derived.moved();
         Ok(())
@@ -173,11 +167,8 @@ impl Simulator {
 
     /// Sets the slope of input `i` over the coming step.
     pub fn set_input_slope(&mut self, i: usize, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err(format!("the derivative of {} = {value} is not finite", self.spec.inputs[i].0));
-        }
+        finite(value, || format!("the derivative of {}", self.spec.inputs[i].0))?;
         self.du[i] = value;
-        self.sloped = self.du.iter().any(|d| *d != 0.0);
         Ok(())
     }
 
@@ -240,7 +231,8 @@ impl Simulator {
         }
         let ss = &self.derived.state_space;
         let discrete = self.steps.get(h, || Discrete::new(&ss.a, &ss.b, h));
-        discrete.step(&self.z, self.sloped.then_some(self.du.as_slice()), &mut self.next);
+        let sloped = self.du.iter().any(|d| *d != 0.0);
+        discrete.step(&self.z, sloped.then_some(self.du.as_slice()), &mut self.next);
         if !self.next.as_flattened().iter().all(|x| x.is_finite()) {
             return Err(format!("the state after a step of {h} s is not finite"));
         }
@@ -248,13 +240,12 @@ impl Simulator {
         for (panel, next) in self.z.chunks_exact_mut(LANES).zip(&self.next) {
             panel.copy_from_slice(next);
         }
-        if self.sloped {
+        if sloped {
             let offset = self.layout.input_offset();
             for (u, du) in self.z[offset..].iter_mut().zip(self.du.iter_mut()) {
                 *u += *du * h;
                 *du = 0.0;
             }
-            self.sloped = false;
         }
         self.derived.moved();
         self.time = start + h;
@@ -295,8 +286,12 @@ impl Simulator {
         let offset = sim.layout.input_offset();
         sim.z[offset..].copy_from_slice(&s.inputs);
         sim.du.copy_from_slice(&s.input_slopes);
-        sim.sloped = sim.du.iter().any(|d| *d != 0.0);
         sim.time = s.time;
         Ok(sim)
     }
+}
+
+/// `Ok` for a finite value, else an error naming what it was for.
+fn finite(value: f64, what: impl FnOnce() -> String) -> Result<(), String> {
+    if value.is_finite() { Ok(()) } else { Err(format!("{} = {value} is not finite", what())) }
 }
