@@ -6,11 +6,12 @@ use twofloat::TwoFloat;
 
 use crate::error::{Error, Result};
 
-/// Rows are handled four at a time.
+/// Rows are handled four at a time: two SSE2 registers per broadcast of a vector entry (with
+/// panels of two, the width of one register, each entry is broadcast twice as often).
 pub const LANES: usize = 4;
 
-/// A dense matrix in panels of four rows, each panel stored column by column: `M v` is then a
-/// run of independent four-wide multiply-adds over the columns, with no bookkeeping inside,
+/// A dense matrix in panels of [`LANES`] rows, each panel stored column by column: `M v` is then
+/// a run of independent four-wide multiply-adds over the columns, with no bookkeeping inside,
 /// which the compiler vectorizes for any size (a row-by-row dot product would be a serial
 /// chain, and generic loops over a handful of rows cost more in overhead than in arithmetic).
 #[derive(Clone, Debug)]
@@ -22,6 +23,8 @@ pub struct Panels {
     /// The product for this size, chosen once: a fixed-size one where the size is one the
     /// models have, else the generic one.
     kernel: Kernel,
+    #[cfg(test)]
+    fixed: bool,
 }
 
 /// `out = M v` (with `add`, `out += M v`) for the panels of `M`.
@@ -33,13 +36,19 @@ pub fn panels_for(rows: usize) -> usize {
 }
 
 /// One panel's share of `M v`: every kernel's arithmetic, in the same order, so that the
-/// fixed-size kernels give the generic one's results bit for bit.
+/// fixed-size kernels give the generic one's results bit for bit. The sum starts from the
+/// first column's term, not from zero: `0 + t` is an addition in the dependency chain.
 #[inline(always)]
 fn panel_product(panel: &[[f64; LANES]], v: &[f64], accumulator: &mut [f64; LANES], add: bool) {
-    let mut sum = if add { *accumulator } else { [0.0; LANES] };
-    for (column, &vj) in panel.iter().zip(v) {
+    let mut terms = panel.iter().zip(v).map(|(column, &vj)| column.map(|m| m * vj));
+    let mut sum = match (add, terms.next()) {
+        (true, Some(first)) => std::array::from_fn(|r| accumulator[r] + first[r]),
+        (true, None) => *accumulator,
+        (false, first) => first.unwrap_or([0.0; LANES]),
+    };
+    for term in terms {
         for r in 0..LANES {
-            sum[r] += column[r] * vj;
+            sum[r] += term[r];
         }
     }
     *accumulator = sum;
@@ -55,9 +64,14 @@ fn generic_kernel(m: &Panels, v: &[f64], out: &mut [[f64; LANES]], add: bool) {
 
 /// The kernel for `P` panels of `C` columns: the loops unrolled, the lengths checked once.
 fn fixed_kernel<const P: usize, const C: usize>(m: &Panels, v: &[f64], out: &mut [[f64; LANES]], add: bool) {
+    let Some(out) = out.first_chunk_mut::<P>() else { unreachable!("a kernel is called with the outputs of its matrix's size") };
+    fixed_product::<P, C>(m, v, out, add);
+}
+
+#[inline(always)]
+fn fixed_product<const P: usize, const C: usize>(m: &Panels, v: &[f64], out: &mut [[f64; LANES]; P], add: bool) {
     let (data, _) = m.data.as_chunks::<C>();
-    let data = <&[[[f64; LANES]; C]; P]>::try_from(data);
-    let (Ok(data), Some(v), Some(out)) = (data, v.first_chunk::<C>(), out.first_chunk_mut::<P>()) else {
+    let (Ok(data), Some(v)) = (<&[[[f64; LANES]; C]; P]>::try_from(data), v.first_chunk::<C>()) else {
         unreachable!("a kernel is chosen for its matrix's size and called with vectors of that size")
     };
     for (panel, accumulator) in data.iter().zip(out) {
@@ -65,19 +79,20 @@ fn fixed_kernel<const P: usize, const C: usize>(m: &Panels, v: &[f64], out: &mut
     }
 }
 
-/// The kernel for `panels` panels of `columns` columns. The fixed sizes are those of the
-/// shipped and example models' `[Φ | Γ]`, `[A | B]`, `S` and output rows over `[x, 0…, u]`;
-/// any other model file gets the generic kernel, with the same results.
-fn kernel(panels: usize, columns: usize) -> Kernel {
+/// The kernel for `panels` panels of `columns` columns, and whether it is a fixed-size one. The
+/// fixed sizes are those of the shipped and example models' `[Φ | Γ]`, `[A | B]`, `S` and
+/// output rows over `z = [x, u]` (a test keeps the list complete); any other model file gets
+/// the generic kernel, with the same results.
+fn kernel(panels: usize, columns: usize) -> (Kernel, bool) {
     macro_rules! fixed {
         ($(($p:literal, $c:literal)),*) => {
             match (panels, columns) {
-                $(($p, $c) => fixed_kernel::<$p, $c>,)*
-                _ => generic_kernel,
+                $(($p, $c) => (fixed_kernel::<$p, $c>, true),)*
+                _ => (generic_kernel, false),
             }
         };
     }
-    fixed!((1, 3), (1, 7), (2, 3), (2, 6), (2, 7), (2, 11), (2, 14), (3, 9), (3, 21), (4, 12), (4, 28), (5, 14), (5, 21), (9, 28))
+    fixed!((1, 3), (1, 5), (1, 7), (2, 3), (2, 6), (2, 7), (2, 9), (2, 14), (3, 9), (3, 19), (4, 12), (4, 26), (5, 14), (5, 19), (9, 26))
 }
 
 impl Panels {
@@ -88,7 +103,15 @@ impl Panels {
                 (0..columns).map(move |j| std::array::from_fn(|r| if LANES * p + r < rows { m[(LANES * p + r, j)] } else { 0.0 }))
             })
             .collect();
-        Panels { rows, columns, data, kernel: kernel(panels_for(rows), columns) }
+        let (kernel, _fixed) = kernel(panels_for(rows), columns);
+        Panels {
+            rows,
+            columns,
+            data,
+            kernel,
+            #[cfg(test)]
+            fixed: _fixed,
+        }
     }
 
     /// `out = M v` (with `add`, `out += M v`), `out` holding the rows in panels.
@@ -97,13 +120,22 @@ impl Panels {
         (self.kernel)(self, v, out, add);
     }
 
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Whether the product runs a fixed-size kernel.
+    #[cfg(test)]
+    pub(crate) fn is_fixed_size(&self) -> bool {
+        self.fixed
+    }
+
     pub fn to_matrix(&self) -> DMatrix<f64> {
         DMatrix::from_fn(self.rows, self.columns, |i, j| self.data[(i / LANES) * self.columns + j][i % LANES])
     }
 }
 
-/// The layout of the vector `z = [x, 0…, u]` that the products act on: the state padded to
-/// whole panels (as the stepping writes it), then the inputs, so that one pass over `z`
+/// The layout of the vector `z = [x, u]` that the products act on, so that one pass over `z`
 /// serves both blocks of `[L | R]`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Layout {
@@ -112,21 +144,16 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// Where the inputs start in `z`.
-    pub fn input_offset(self) -> usize {
-        LANES * panels_for(self.states)
-    }
-
     #[allow(clippy::len_without_is_empty)]
     pub fn len(self) -> usize {
-        self.input_offset() + self.inputs
+        self.states + self.inputs
     }
 
-    /// `[L | 0 | R]`, the columns of `[L | R]` placed at their positions in `z`.
+    /// `[L | R]`.
     pub fn widen(self, left: &DMatrix<f64>, right: &DMatrix<f64>) -> DMatrix<f64> {
         let mut wide = DMatrix::zeros(left.nrows(), self.len());
         wide.columns_mut(0, self.states).copy_from(left);
-        wide.columns_mut(self.input_offset(), self.inputs).copy_from(right);
+        wide.columns_mut(self.states, self.inputs).copy_from(right);
         wide
     }
 }
@@ -135,7 +162,7 @@ impl Layout {
 /// the matrices changed.
 #[derive(Clone, Debug)]
 pub struct Product {
-    matrix: Panels,
+    pub(crate) matrix: Panels,
     values: Vec<[f64; LANES]>,
     fresh: bool,
 }
@@ -178,6 +205,64 @@ pub struct Discrete {
     /// `S = ∫₀ʰ e^{A(h-s)} B s ds`: the response to input slopes.
     slope: Panels,
     layout: Layout,
+    /// The step for this size, chosen once (see [`Discrete::advance`]).
+    advance: Advance,
+    #[cfg(test)]
+    fixed: bool,
+}
+
+/// [`Discrete::advance`]'s work, with a scratch of the state's panels.
+type Advance = fn(&Discrete, &mut [f64], Option<&[f64]>, &mut [[f64; LANES]]) -> bool;
+
+fn generic_advance(d: &Discrete, z: &mut [f64], slopes: Option<&[f64]>, next: &mut [[f64; LANES]]) -> bool {
+    d.transition.multiply(z, next, false);
+    if let Some(du) = slopes {
+        d.slope.multiply(du, next, true);
+    }
+    let next = &next.as_flattened()[..d.layout.states];
+    let finite = next.iter().all(|x| x.is_finite());
+    if finite {
+        z[..next.len()].copy_from_slice(next);
+    }
+    finite
+}
+
+/// The step for `N` states in `P` panels over `C` columns of `z`: the product, the check and
+/// the copy in one function of fixed sizes, the next state in registers.
+fn fixed_advance<const P: usize, const N: usize, const C: usize>(
+    d: &Discrete,
+    z: &mut [f64],
+    slopes: Option<&[f64]>,
+    _: &mut [[f64; LANES]],
+) -> bool {
+    let mut next = [[0.0; LANES]; P];
+    fixed_product::<P, C>(&d.transition, z, &mut next, false);
+    if let Some(du) = slopes {
+        d.slope.multiply(du, &mut next, true);
+    }
+    let (Some(next), Some(x)) = (next.as_flattened().first_chunk::<N>(), z.first_chunk_mut::<N>()) else {
+        unreachable!("a step is chosen for its system's size")
+    };
+    if !next.iter().all(|v| v.is_finite()) {
+        return false;
+    }
+    *x = *next;
+    true
+}
+
+/// The step for `states` states over `columns` columns of `z`, and whether it is a fixed-size
+/// one: for the shipped and example models' sizes (a test keeps the list complete), else the
+/// generic one, with the same results.
+fn advance(states: usize, columns: usize) -> (Advance, bool) {
+    macro_rules! fixed {
+        ($(($p:literal, $n:literal, $c:literal)),*) => {
+            match (states, columns) {
+                $(($n, $c) => (fixed_advance::<$p, $n, $c>, true),)*
+                _ => (generic_advance, false),
+            }
+        };
+    }
+    fixed!((1, 2, 5), (1, 4, 7), (2, 6, 9), (2, 8, 14), (3, 10, 19), (4, 14, 26))
 }
 
 impl Discrete {
@@ -197,12 +282,20 @@ impl Discrete {
         }
         let e = exponential(&augmented).map_err(|why| Error::Step(format!("the matrix exponential over a step of {h:e} s {why}")))?;
         let layout = Layout { states: n, inputs: m };
+        let (advance, _fixed) = advance(n, layout.len());
         let (phi, gamma) = (e.view((0, 0), (n, n)).into_owned(), e.view((0, n), (n, m)).into_owned());
         let slope = e.view((0, n + m), (n, m)) * h;
         if !slope.iter().all(|x| x.is_finite()) {
             return Err(Error::Step(format!("the response to input slopes over a step of {h:e} s overflows double precision")));
         }
-        Ok(Discrete { transition: Panels::new(layout.widen(&phi, &gamma).as_view()), slope: Panels::new(slope.as_view()), layout })
+        Ok(Discrete {
+            transition: Panels::new(layout.widen(&phi, &gamma).as_view()),
+            slope: Panels::new(slope.as_view()),
+            layout,
+            advance,
+            #[cfg(test)]
+            fixed: _fixed,
+        })
     }
 
     /// [`Discrete::try_new`] for a step known to be representable.
@@ -214,7 +307,13 @@ impl Discrete {
     pub fn matrices(&self) -> (DMatrix<f64>, DMatrix<f64>) {
         let wide = self.transition.to_matrix();
         let l = self.layout;
-        (wide.columns(0, l.states).into_owned(), wide.columns(l.input_offset(), l.inputs).into_owned())
+        (wide.columns(0, l.states).into_owned(), wide.columns(l.states, l.inputs).into_owned())
+    }
+
+    /// Whether the step and both of its products run fixed-size code.
+    #[cfg(test)]
+    pub(crate) fn is_fixed_size(&self) -> bool {
+        self.fixed && self.transition.is_fixed_size() && self.slope.is_fixed_size()
     }
 
     /// `S` as a matrix, for analysis.
@@ -222,14 +321,12 @@ impl Discrete {
         self.slope.to_matrix()
     }
 
-    /// Writes `Φ x + Γ u` into `next` (rows in panels), plus `S u̇` when inputs have slopes;
-    /// `z` is `[x, 0…, u]` as [`Layout`] describes.
+    /// Replaces the state in `z = [x, u]` (see [`Layout`]) by `Φ x + Γ u`, plus `S u̇` when
+    /// inputs have slopes, if that is finite; returns whether it was (else `z` is unchanged).
+    /// `scratch` holds the state's panels for sizes without a fixed-size step.
     #[inline]
-    pub fn step(&self, z: &[f64], slopes: Option<&[f64]>, next: &mut [[f64; LANES]]) {
-        self.transition.multiply(z, next, false);
-        if let Some(du) = slopes {
-            self.slope.multiply(du, next, true);
-        }
+    pub fn advance(&self, z: &mut [f64], slopes: Option<&[f64]>, scratch: &mut [[f64; LANES]]) -> bool {
+        (self.advance)(self, z, slopes, scratch)
     }
 }
 

@@ -25,16 +25,24 @@ pub struct Out<T>(pub *mut T);
 
 /// Whether `n` values of `T` can be an array argument: NULL only for `n == 0`, and no more
 /// bytes than a Rust slice may span.
+#[inline(always)]
 fn check_array<T>(null: bool, n: usize, what: &str) -> Result<bool> {
     match (n, null) {
         (0, _) => Ok(false),
-        (_, true) => Err(Error::Invalid(format!("{what} is NULL but its length is {n}"))),
-        _ if n > isize::MAX as usize / size_of::<T>().max(1) => Err(Error::Invalid(format!("{what} has an impossible length {n}"))),
-        _ => Ok(true),
+        (_, false) if n <= isize::MAX as usize / size_of::<T>().max(1) => Ok(true),
+        _ => Err(bad_array(null, n, what)),
     }
 }
 
+/// Off the hot path: the message of a refused array argument.
+#[cold]
+#[inline(never)]
+fn bad_array(null: bool, n: usize, what: &str) -> Error {
+    Error::Invalid(if null { format!("{what} is NULL but its length is {n}") } else { format!("{what} has an impossible length {n}") })
+}
+
 impl<T> In<T> {
+    #[inline(always)]
     pub fn slice<'a>(self, n: usize, what: &str) -> Result<&'a [T]> {
         // SAFETY: the module's contract: a non-NULL array argument holds `n` valid elements.
         Ok(if check_array::<T>(self.0.is_null(), n, what)? { unsafe { std::slice::from_raw_parts(self.0, n) } } else { &[] })
@@ -47,6 +55,7 @@ impl<T> In<T> {
 }
 
 impl<T> Out<T> {
+    #[inline(always)]
     pub fn slice<'a>(self, n: usize, what: &str) -> Result<&'a mut [T]> {
         // SAFETY: the module's contract: a non-NULL array argument holds `n` writable elements.
         Ok(if check_array::<T>(self.0.is_null(), n, what)? { unsafe { std::slice::from_raw_parts_mut(self.0, n) } } else { &mut [] })

@@ -11,60 +11,55 @@ use crate::model::Model;
 use crate::system::{Mechanics, Modes, StateSpace};
 
 /// `y = C x + D u`: an output that is a state is read from it, the others are multiplied, all
-/// at once when one is first asked for after a change (a master reads them together).
+/// at once when one is first asked for after a change (a master reads them together), into
+/// the cells after `z` (see [`Simulator`]).
 #[derive(Clone, Debug)]
 struct Outputs {
-    /// `(output, j)` for each output that is state `j` (its rows of `C` and `D` a unit vector
-    /// and zeros).
-    states: Vec<(usize, usize)>,
-    /// The other outputs, in the order of `rows`.
-    others: Vec<usize>,
-    /// `[C | 0 | D]` of `others`, over `z`.
+    /// Where each output is in the cells: state `j` at `j`, product row `k` at `z.len() + k`.
+    sources: Vec<u32>,
+    /// `[C | D]` of the outputs that are not states, over `z`.
     rows: Panels,
-    products: Vec<[f64; LANES]>,
-    values: Vec<f64>,
     fresh: bool,
 }
 
 impl Outputs {
     fn new(layout: Layout, c: &DMatrix<f64>, d: &DMatrix<f64>) -> Outputs {
+        // Output `o` is state `j` when its rows of `C` and `D` are a unit vector and zeros.
         let state = |o: usize| {
             let ones: Vec<usize> = (0..c.ncols()).filter(|&j| c[(o, j)] != 0.0).collect();
             (ones.len() == 1 && c[(o, ones[0])] == 1.0 && d.row(o).iter().all(|&v| v == 0.0)).then(|| ones[0])
         };
-        let (mut states, mut others) = (Vec::new(), Vec::new());
-        for o in 0..c.nrows() {
-            match state(o) {
-                Some(j) => states.push((o, j)),
-                None => others.push(o),
-            }
-        }
+        let mut others = Vec::new();
+        let sources = (0..c.nrows())
+            .map(|o| {
+                let source = state(o).unwrap_or_else(|| {
+                    others.push(o);
+                    layout.len() + others.len() - 1
+                });
+                u32::try_from(source).expect("a model's outputs and states are counted in u32")
+            })
+            .collect();
         let rows = Panels::new(layout.widen(&c.select_rows(&others), &d.select_rows(&others)).as_view());
-        let products = vec![[0.0; LANES]; panels_for(others.len())];
-        Outputs { states, others, rows, products, values: vec![0.0; c.nrows()], fresh: false }
+        Outputs { sources, rows, fresh: false }
     }
 
-    /// Every output at `z`.
-    #[inline]
-    fn all(&mut self, z: &[f64]) -> &[f64] {
-        if !self.fresh {
-            self.refresh(z);
-        }
-        &self.values
+    /// How many cells the products take after `z`.
+    fn cells(&self) -> usize {
+        LANES * panels_for(self.rows.rows())
     }
 
     #[inline(never)]
-    fn refresh(&mut self, z: &[f64]) {
-        self.rows.multiply(z, &mut self.products, false);
-        // `z` holds the state first: the value `C x + D u` sums to.
-        for &(o, j) in &self.states {
-            self.values[o] = z[j];
-        }
-        for (&o, &product) in self.others.iter().zip(self.products.as_flattened()) {
-            self.values[o] = product;
-        }
+    fn refresh(&mut self, cells: &mut [f64], layout: Layout) {
+        let (z, products) = cells.split_at_mut(layout.len());
+        self.rows.multiply(z, products.as_chunks_mut::<LANES>().0, false);
         self.fresh = true;
     }
+}
+
+/// Every output at once: output `o` is `cells[sources[o]]`.
+pub struct Readout<'a> {
+    pub cells: &'a [f64],
+    pub sources: &'a [u32],
 }
 
 /// Matrices that follow from the parameters, rebuilt whenever they change.
@@ -107,13 +102,16 @@ pub struct Simulator {
     model: Arc<Model>,
     parameters: Vec<f64>,
     start: Vec<f64>,
-    /// `[x, 0…, u]`: the state padded to whole panels (see [`Layout`]), then the inputs.
-    z: Vec<f64>,
+    /// `z = [x, u]` (see [`Layout`]), then the outputs' products (see [`Outputs`]): one
+    /// buffer, so that every output is one read from it.
+    cells: Vec<f64>,
     layout: Layout,
     /// Input slopes `u̇` over the coming step (first-order hold); zero after each step.
     du: Vec<f64>,
-    /// The next state, swapped with `x` after a step.
-    next: Vec<[f64; LANES]>,
+    /// Whether a slope is set.
+    sloped: bool,
+    /// The next state's panels, for sizes without a fixed-size step.
+    scratch: Vec<[f64; LANES]>,
     time: f64,
     derived: Derived,
     modes: Option<Modes>,
@@ -125,15 +123,18 @@ impl Simulator {
         let n = model.states.len();
         let m = model.inputs.len();
         let parameters = model.defaults();
+        let derived = Derived::new(StateSpace::new(&model, &parameters));
+        let layout = Layout { states: n, inputs: m };
         Simulator {
-            derived: Derived::new(StateSpace::new(&model, &parameters)),
+            cells: vec![0.0; layout.len() + derived.outputs.cells()],
+            derived,
             model,
             parameters,
             start: vec![0.0; n],
-            z: vec![0.0; Layout { states: n, inputs: m }.len()],
-            layout: Layout { states: n, inputs: m },
+            layout,
             du: vec![0.0; m],
-            next: vec![[0.0; LANES]; panels_for(n)],
+            sloped: false,
+            scratch: vec![[0.0; LANES]; panels_for(n)],
             time: 0.0,
             modes: None,
             steps: StepCache::default(),
@@ -169,6 +170,7 @@ impl Simulator {
         }
         self.parameters = candidate;
         self.derived = Derived::new(state_space);
+        self.cells.resize(self.layout.len() + self.derived.outputs.cells(), 0.0);
         self.modes = None;
         self.steps.clear();
         Ok(())
@@ -182,13 +184,13 @@ impl Simulator {
     pub fn set_start(&mut self, i: usize, value: f64) -> Result<()> {
         finite(value, || format!("start.{}", self.model.states[i].0))?;
         self.start[i] = value;
-        self.z[i] = value;
+        self.cells[i] = value;
         self.derived.moved();
         Ok(())
     }
 
     pub fn state(&self) -> &[f64] {
-        &self.z[..self.layout.states]
+        &self.cells[..self.layout.states]
     }
 
     /// Replaces the whole state vector (Model Exchange's fmi2SetContinuousStates).
@@ -196,17 +198,17 @@ impl Simulator {
         for (i, &v) in x.iter().enumerate() {
             finite(v, || format!("state {i} ({})", self.model.states[i].0))?;
         }
-        self.z[..x.len()].copy_from_slice(x);
+        self.cells[..x.len()].copy_from_slice(x);
         self.derived.moved();
         Ok(())
     }
 
     pub fn input(&self, i: usize) -> f64 {
-        self.z[self.layout.input_offset() + i]
+        self.inputs()[i]
     }
 
     fn inputs(&self) -> &[f64] {
-        &self.z[self.layout.input_offset()..]
+        &self.cells[self.layout.states..self.layout.len()]
     }
 
     pub fn set_input(&mut self, i: usize, value: f64) -> Result<()> {
@@ -219,8 +221,7 @@ impl Simulator {
     #[inline]
     pub fn inputs_mut(&mut self) -> &mut [f64] {
         self.derived.moved();
-        let offset = self.layout.input_offset();
-        &mut self.z[offset..]
+        &mut self.cells[self.layout.states..self.layout.len()]
     }
 
     pub fn input_slope(&self, i: usize) -> f64 {
@@ -231,6 +232,7 @@ impl Simulator {
     pub fn set_input_slope(&mut self, i: usize, value: f64) -> Result<()> {
         finite(value, || format!("the derivative of {}", self.model.inputs[i].name))?;
         self.du[i] = value;
+        self.sloped = self.du.iter().any(|d| *d != 0.0);
         Ok(())
     }
 
@@ -248,18 +250,23 @@ impl Simulator {
 
     /// `y_i = C_i x + D_i u` at the present state and inputs.
     pub fn output(&mut self, i: usize) -> f64 {
-        self.outputs()[i]
+        let readout = self.outputs();
+        readout.cells[readout.sources[i] as usize]
     }
 
     /// `y = C x + D u` at the present state and inputs.
     #[inline]
-    pub fn outputs(&mut self) -> &[f64] {
-        self.derived.outputs.all(&self.z)
+    pub fn outputs(&mut self) -> Readout<'_> {
+        let outputs = &mut self.derived.outputs;
+        if !outputs.fresh {
+            outputs.refresh(&mut self.cells, self.layout);
+        }
+        Readout { cells: &self.cells, sources: &outputs.sources }
     }
 
     /// `ẋ_j = A_j x + B_j u`.
     pub fn state_derivative(&mut self, j: usize) -> f64 {
-        self.derived.rates.row(j, &self.z)
+        self.derived.rates.row(j, &self.cells[..self.layout.len()])
     }
 
     /// The `order`-th time derivative of output `i` now, with the inputs moving at their set
@@ -293,27 +300,24 @@ impl Simulator {
 
     /// [`Simulator::step`] from `start`, the master's communication point: equal to the
     /// present time but for roundoff, so that the time follows the master without drifting.
+    #[inline]
     pub fn step_from(&mut self, start: f64, h: f64) -> Result<()> {
-        if !(h.is_finite() && h > 0.0) {
+        // Comparisons that NaN fails.
+        if !(h > 0.0 && h <= f64::MAX) {
             return Err(Error::Step(format!("the step size {h} is not a finite positive number")));
         }
         let ss = &self.derived.state_space;
         let discrete = self.steps.get(h, || Discrete::try_new(&ss.a, &ss.b, h))?;
-        let sloped = self.du.iter().any(|d| *d != 0.0);
-        discrete.step(&self.z, sloped.then_some(self.du.as_slice()), &mut self.next);
-        if !self.next.as_flattened().iter().all(|x| x.is_finite()) {
+        let z = &mut self.cells[..self.layout.len()];
+        if !discrete.advance(z, self.sloped.then_some(self.du.as_slice()), &mut self.scratch) {
             return Err(Error::Step(format!("the state after a step of {h} s is not finite")));
         }
-        // Whole panels, so the copies stay fixed-size (no call to memcpy).
-        for (panel, next) in self.z.chunks_exact_mut(LANES).zip(&self.next) {
-            panel.copy_from_slice(next);
-        }
-        if sloped {
-            let offset = self.layout.input_offset();
-            for (u, du) in self.z[offset..].iter_mut().zip(self.du.iter_mut()) {
+        if self.sloped {
+            for (u, du) in z[self.layout.states..].iter_mut().zip(self.du.iter_mut()) {
                 *u += *du * h;
                 *du = 0.0;
             }
+            self.sloped = false;
         }
         self.derived.moved();
         self.time = start + h;
@@ -350,10 +354,10 @@ impl Simulator {
         let changes: Vec<(usize, f64)> = s.parameters.iter().copied().enumerate().collect();
         sim.set_parameters(&changes)?;
         sim.start.copy_from_slice(&s.start);
-        sim.z[..s.state.len()].copy_from_slice(&s.state);
-        let offset = sim.layout.input_offset();
-        sim.z[offset..].copy_from_slice(&s.inputs);
+        sim.cells[..s.state.len()].copy_from_slice(&s.state);
+        sim.inputs_mut().copy_from_slice(&s.inputs);
         sim.du.copy_from_slice(&s.input_slopes);
+        sim.sloped = sim.du.iter().any(|d| *d != 0.0);
         sim.time = s.time;
         Ok(sim)
     }
@@ -362,4 +366,39 @@ impl Simulator {
 /// `Ok` for a finite value, else an error naming what it was for.
 fn finite(value: f64, what: impl FnOnce() -> String) -> Result<()> {
     if value.is_finite() { Ok(()) } else { Err(Error::NotFinite { what: what(), value }) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every product and step of the shipped and example models runs fixed-size code: a size
+    /// missing from the lists in `engine.rs` would fall back to the generic loops (the same
+    /// results, at up to twice the cost).
+    #[test]
+    fn shipped_and_example_models_step_with_fixed_size_code() {
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/models");
+        let examples = std::fs::read_dir(&folder).expect("the example model files").map(|entry| {
+            let path = entry.expect("an example model file").path();
+            let text = std::fs::read_to_string(&path).expect("an example model file");
+            crate::models::parse(&path.display().to_string(), &text).expect("a valid example model file")
+        });
+        let mut missing = Vec::new();
+        for model in crate::models::all().into_iter().chain(examples) {
+            let name = model.name.clone();
+            let mut sim = Simulator::new(Arc::new(model));
+            sim.step(1e-3).expect("a step");
+            let derived = &sim.derived;
+            let products = [("outputs", &derived.outputs.rows), ("rates", &derived.rates.matrix)];
+            for (what, panels) in products.into_iter().filter(|(_, p)| !p.is_fixed_size()) {
+                missing.push(format!("{name} {what}: {} rows, {} columns", panels.rows(), panels.to_matrix().ncols()));
+            }
+            let h = 1e-3;
+            let discrete = sim.steps.get(h, || unreachable!("the step is cached")).expect("cached");
+            if !discrete.is_fixed_size() {
+                missing.push(format!("{name} step: {} states, {} inputs", sim.layout.states, sim.layout.inputs));
+            }
+        }
+        assert!(missing.is_empty(), "sizes without fixed-size code: {missing:#?}");
+    }
 }

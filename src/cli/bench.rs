@@ -135,10 +135,21 @@ impl<'a> Stepping<'a> {
 /// a fixed-size kernel, as a compiler sees it for a model known at compile time: `N` states,
 /// `M` inputs, `K = N + M`, `[Φ | Γ]` in `R` panels of `T` rows and `[C | D]` in `Q` panels
 /// of `O` rows, each panel column by column, zero-padded. One panel of all rows is a loop of
-/// column multiply-adds; panels of four rows are independent four-wide multiply-adds. Which
-/// is faster depends on the size and the compiler's mood (either by up to 2× here), so both
-/// run and the faster counts.
-struct Floor<const N: usize, const M: usize, const K: usize, const T: usize, const R: usize, const O: usize, const Q: usize> {
+/// column multiply-adds; panels of four rows are independent four-wide multiply-adds. Each
+/// sum starts from its first term (as the FMU's do) or, with `FROM_ZERO`, from zero: the same
+/// values but for the sign of a zero, one addition more, and at some sizes compiled into
+/// faster code. Which form is fastest depends on the size and the compiler's mood (by up to
+/// 2.5× here), so all four run and the fastest counts.
+struct Floor<
+    const N: usize,
+    const M: usize,
+    const K: usize,
+    const T: usize,
+    const R: usize,
+    const O: usize,
+    const Q: usize,
+    const FROM_ZERO: bool,
+> {
     transition: [[[f64; T]; K]; R],
     output: [[[f64; O]; K]; Q],
     xu: [f64; K],
@@ -149,12 +160,16 @@ fn panels<const H: usize, const K: usize, const R: usize>(m: &DMatrix<f64>) -> [
     std::array::from_fn(|p| std::array::from_fn(|j| std::array::from_fn(|r| if H * p + r < m.nrows() { m[(H * p + r, j)] } else { 0.0 })))
 }
 
-/// `m v`, rows in panels.
+/// `m v`, rows in panels, each row's sum from its first term or from zero.
 #[inline(always)]
-fn apply<const H: usize, const K: usize, const R: usize>(m: &[[[f64; H]; K]; R], v: &[f64; K]) -> [[f64; H]; R] {
+fn apply<const H: usize, const K: usize, const R: usize, const FROM_ZERO: bool>(m: &[[[f64; H]; K]; R], v: &[f64; K]) -> [[f64; H]; R] {
     std::array::from_fn(|p| {
+        let mut columns = m[p].iter().zip(v);
         let mut sum = [0.0; H];
-        for (column, &vj) in m[p].iter().zip(v) {
+        if !FROM_ZERO && let Some((column, &vj)) = columns.next() {
+            sum = column.map(|c| c * vj);
+        }
+        for (column, &vj) in columns {
             for r in 0..H {
                 sum[r] += column[r] * vj;
             }
@@ -163,8 +178,8 @@ fn apply<const H: usize, const K: usize, const R: usize>(m: &[[[f64; H]; K]; R],
     })
 }
 
-impl<const N: usize, const M: usize, const K: usize, const T: usize, const R: usize, const O: usize, const Q: usize>
-    Floor<N, M, K, T, R, O, Q>
+impl<const N: usize, const M: usize, const K: usize, const T: usize, const R: usize, const O: usize, const Q: usize, const FROM_ZERO: bool>
+    Floor<N, M, K, T, R, O, Q, FROM_ZERO>
 {
     fn new(transition: &DMatrix<f64>, output: &DMatrix<f64>) -> Self {
         Floor { transition: panels(transition), output: panels(output), xu: [0.0; K] }
@@ -174,9 +189,9 @@ impl<const N: usize, const M: usize, const K: usize, const T: usize, const R: us
     #[inline(always)]
     fn cycle(&mut self, u: &[f64], y: &mut [[f64; O]; Q]) {
         self.xu[N..].copy_from_slice(&u[..M]);
-        let next = apply(&self.transition, &self.xu);
+        let next = apply::<T, K, R, FROM_ZERO>(&self.transition, &self.xu);
         self.xu[..N].copy_from_slice(&next.as_flattened()[..N]);
-        *y = apply(&self.output, &self.xu);
+        *y = apply::<O, K, Q, FROM_ZERO>(&self.output, &self.xu);
     }
 }
 
@@ -206,19 +221,28 @@ fn cycle_against_floor<const N: usize, const M: usize, const K: usize, const P: 
     let ss = StateSpace::new(model, &model.defaults());
     let (phi, gamma) = Discrete::new(&ss.a, &ss.b, STEP).matrices();
     let (transition, output) = (beside(&phi, &gamma), beside(&ss.c, &ss.d));
-    let mut columns = Floor::<N, M, K, N, 1, P, 1>::new(&transition, &output);
-    let mut fours = Floor::<N, M, K, 4, R, 4, Q>::new(&transition, &output);
+    let mut columns = Floor::<N, M, K, N, 1, P, 1, false>::new(&transition, &output);
+    let mut fours = Floor::<N, M, K, 4, R, 4, Q, false>::new(&transition, &output);
+    let mut columns_from_zero = Floor::<N, M, K, N, 1, P, 1, true>::new(&transition, &output);
+    let mut fours_from_zero = Floor::<N, M, K, 4, R, 4, Q, true>::new(&transition, &output);
     let table = road_table(M);
     // From rest on the same inputs: the floors must reproduce the FMU's outputs.
     let mut check_fmu = Stepping::new(fmu, model)?;
     let (mut y, mut y_columns, mut y_fours, mut deviation, mut largest) = (vec![0.0; P], [[0.0; P]; 1], [[0.0; 4]; Q], 0.0f64, 0.0f64);
+    let (mut y_columns_from_zero, mut y_fours_from_zero) = ([[0.0; P]; 1], [[0.0; 4]; Q]);
     for u in table.iter().cycle().take(1000) {
         check_fmu.cycle(u, &mut y);
         columns.cycle(u, &mut y_columns);
         fours.cycle(u, &mut y_fours);
-        for ((a, b), c) in y.iter().zip(y_columns.as_flattened()).zip(y_fours.as_flattened()) {
-            deviation = deviation.max((a - b).abs()).max((a - c).abs());
-            largest = largest.max(a.abs());
+        columns_from_zero.cycle(u, &mut y_columns_from_zero);
+        fours_from_zero.cycle(u, &mut y_fours_from_zero);
+        let floors =
+            [y_columns.as_flattened(), y_fours.as_flattened(), y_columns_from_zero.as_flattened(), y_fours_from_zero.as_flattened()];
+        for floor in floors {
+            for (a, b) in y.iter().zip(floor) {
+                deviation = deviation.max((a - b).abs());
+                largest = largest.max(a.abs());
+            }
         }
     }
     let mut stepping = Stepping::new(fmu, model)?;
@@ -239,14 +263,22 @@ fn cycle_against_floor<const N: usize, const M: usize, const K: usize, const P: 
                 fours.cycle(&table[k % table.len()], &mut y_fours);
                 black_box(&y_fours);
             },
+            &mut |k| {
+                columns_from_zero.cycle(&table[k % table.len()], &mut y_columns_from_zero);
+                black_box(&y_columns_from_zero);
+            },
+            &mut |k| {
+                fours_from_zero.cycle(&table[k % table.len()], &mut y_fours_from_zero);
+                black_box(&y_fours_from_zero);
+            },
             // SAFETY: fmi2GetVersion takes nothing and returns a static string.
             &mut |_| {
                 black_box(unsafe { empty() });
             },
         ],
     );
-    let [fmu, columns, fours, bare] = runs.try_into().expect("four works");
-    let floor = columns.iter().zip(&fours).map(|(a, b)| a.min(*b)).collect();
+    let [fmu, floors @ .., bare] = <[Vec<f64>; 6]>::try_from(runs).expect("six works");
+    let floor = (0..repetitions).map(|r| floors.iter().map(|f| f[r]).fold(f64::INFINITY, f64::min)).collect();
     Ok(Cycle { fmu, floor, bare, deviation: deviation / largest })
 }
 

@@ -145,28 +145,26 @@ struct Weighting {
     c: DMatrix<f64>,
     d: f64,
     h: f64,
-    /// `[x, 0…, u]` as the engine steps it: the state, then the last sample.
+    /// `[x, u]` as the engine steps it: the state, then the last sample.
     z: Vec<f64>,
-    next: Vec<[f64; LANES]>,
-    states: usize,
+    scratch: Vec<[f64; LANES]>,
 }
 
 impl Weighting {
     fn new(h: f64) -> Weighting {
         let (a, b, c, d) = wk_state_space();
         let states = a.nrows();
-        let z = vec![0.0; LANES * panels_for(states) + 1];
-        Weighting { discrete: Discrete::new(&a, &b, h), c, d, h, z, next: vec![[0.0; LANES]; panels_for(states)], states }
+        Weighting { discrete: Discrete::new(&a, &b, h), c, d, h, z: vec![0.0; states + 1], scratch: vec![[0.0; LANES]; panels_for(states)] }
     }
 
     /// Advances from the previous sample to `u` and returns the weighted value at `u`.
     fn push(&mut self, u: f64) -> f64 {
         let input = self.z.len() - 1;
         let slope = [(u - self.z[input]) / self.h];
-        self.discrete.step(&self.z, Some(&slope), &mut self.next);
-        self.z[..self.states].copy_from_slice(&self.next.as_flattened()[..self.states]);
+        // A finite sample keeps the stable filter's state finite.
+        assert!(self.discrete.advance(&mut self.z, Some(&slope), &mut self.scratch), "the Wk filter's state stays finite");
         self.z[input] = u;
-        (0..self.states).map(|k| self.c[(0, k)] * self.z[k]).sum::<f64>() + self.d * u
+        (0..input).map(|k| self.c[(0, k)] * self.z[k]).sum::<f64>() + self.d * u
     }
 }
 

@@ -81,11 +81,11 @@ impl Access {
     pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         // A master's per-step call reads outputs only: one check each, one call for all; the
         // first other variable sends the whole call to the general path.
-        if let Some(y) = self.unit.output_values() {
+        if let Some(y) = self.unit.outputs() {
             let output_of = &self.table.output_of;
             let read = vrs.iter().zip(values.iter_mut()).all(|(&vr, value)| match output_of.get(vr as usize) {
                 Some(&o) if o != NONE => {
-                    *value = y[o as usize];
+                    *value = y.cells[y.sources[o as usize] as usize];
                     true
                 }
                 _ => false,
@@ -110,15 +110,14 @@ impl Access {
     #[inline]
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64], rule: Rule) -> Result<()> {
         // Inputs are settable wherever a layer allows sets at all: the master's per-step call
-        // needs only the finiteness check.
-        let table = self.table();
-        // An input below its declared minimum (a negative speed) takes the checked path, where
-        // the unit refuses it.
-        let inputs_only = vrs.iter().zip(values).all(|(&vr, v)| {
-            table.input_of.get(vr as usize).is_some_and(|&i| i != NONE && v.is_finite() && *v >= table.input_min[i as usize])
-        });
-        if inputs_only {
-            self.unit.set_inputs(&self.table.input_of, vrs, values);
+        // needs only the check of its values, once each.
+        let input_of = &self.table.input_of;
+        if vrs.iter().zip(values).all(|(&vr, &v)| input_of.get(vr as usize).is_some_and(|input| input.admits(v))) {
+            let inputs = vrs.iter().map(|&vr| input_of[vr as usize].index as usize).zip(values);
+            match self.unit.inputs_mut() {
+                Some(cells) => inputs.for_each(|(i, &v)| cells[i] = v),
+                None => inputs.for_each(|(i, &v)| self.unit.set_input(i, v)),
+            }
             return Ok(());
         }
         let mut changes = Vec::with_capacity(vrs.len());
@@ -336,20 +335,32 @@ impl Access {
     #[inline]
     pub fn check_step(&self, current: f64, h: f64, stop: Option<f64>) -> Result<()> {
         let time = self.unit.time();
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communicationStepSize = {h} must be finite and > 0").into());
-        }
-        // Masters compute communication points in their own way (t0 + n h, or by summing);
-        // only roundoff may separate them from the instance's time.
-        let tolerance = 1e-9 * time.abs().max(h);
-        if !(current - time).abs().le(&tolerance) {
-            return Err(format!("currentCommunicationPoint = {current} differs from the instance time {time}").into());
-        }
-        if let Some(stop) = stop
-            && current + h > stop + 1e-9 * stop.abs().max(h)
-        {
-            return Err(format!("a step from {current} by {h} ends past stopTime = {stop}").into());
-        }
-        Ok(())
+        if step_admitted(current, h, time, stop) { Ok(()) } else { Err(refused_step(current, h, time, stop)) }
     }
+}
+
+/// Whether a communication step from `current` by `h` may be taken at the instance's `time`:
+/// `h` finite and positive (comparisons that NaN fails), `current` within roundoff of `time`
+/// (masters compute communication points in their own way, t0 + n h or by summing), and the
+/// step's end not past the stop time.
+#[inline(always)]
+fn step_admitted(current: f64, h: f64, time: f64, stop: Option<f64>) -> bool {
+    h > 0.0
+        && h <= f64::MAX
+        && (current - time).abs() <= 1e-9 * time.abs().max(h)
+        && stop.is_none_or(|stop| current + h <= stop + 1e-9 * stop.abs().max(h))
+}
+
+/// Off the hot path: why [`step_admitted`] refused a step.
+#[cold]
+#[inline(never)]
+fn refused_step(current: f64, h: f64, time: f64, stop: Option<f64>) -> Error {
+    let why = if !(h > 0.0 && h <= f64::MAX) {
+        format!("communicationStepSize = {h} must be finite and > 0")
+    } else if step_admitted(current, h, time, None) {
+        format!("a step from {current} by {h} ends past stopTime = {}", stop.unwrap_or(f64::NAN))
+    } else {
+        format!("currentCommunicationPoint = {current} differs from the instance time {time}")
+    };
+    Error::Invalid(why)
 }

@@ -7,7 +7,7 @@ use super::{Capabilities, Causality, Initial, Known, Role, Start, Table, Type, U
 use crate::error::{Error, Result};
 use crate::model::{Bound, Model, Quantity};
 use crate::si::Unit as SiUnit;
-use crate::simulator::{Simulator, Snapshot};
+use crate::simulator::{Readout, Simulator, Snapshot};
 
 /// The highest output derivative order served: exact from the state space.
 pub const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 3;
@@ -228,7 +228,7 @@ impl Unit for Car {
         Ok(())
     }
 
-    fn output_values(&mut self) -> Option<&[f64]> {
+    fn outputs(&mut self) -> Option<Readout<'_>> {
         Some(self.sim.outputs())
     }
 
@@ -237,13 +237,8 @@ impl Unit for Car {
         self.sim.set_input(i, value).expect("the FMI layer passes finite inputs");
     }
 
-    #[inline]
-    fn set_inputs(&mut self, input_of: &[u32], vrs: &[u32], values: &[f64]) {
-        // Checked once, by the caller.
-        let inputs = self.sim.inputs_mut();
-        for (&vr, &value) in vrs.iter().zip(values) {
-            inputs[input_of[vr as usize] as usize] = value;
-        }
+    fn inputs_mut(&mut self) -> Option<&mut [f64]> {
+        Some(self.sim.inputs_mut())
     }
 
     fn time(&self) -> f64 {

@@ -21,6 +21,7 @@ pub use catalog::Definition;
 
 use crate::error::Result;
 use crate::si::Unit as SiUnit;
+use crate::simulator::Readout;
 
 /// The name of the file in an FMU's `resources/` folder that says what the FMU simulates (for a
 /// car, its model file); its content is part of the GUID.
@@ -140,6 +141,23 @@ impl Edition {
 /// No index, in [`Table::output_of`] and [`Table::input_of`].
 pub const NONE: u32 = u32::MAX;
 
+/// A value reference as an input: a master's per-step value `v` with `least ≤ v ≤ f64::MAX`
+/// is admissible and goes straight to input `index`; anything else (not finite, below the
+/// input's `min`, or for a variable that is no input, whose `least` is +∞) takes the checked
+/// path, which refuses it with a message.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Input {
+    pub index: u32,
+    pub least: f64,
+}
+
+impl Input {
+    #[inline(always)]
+    pub fn admits(self, v: f64) -> bool {
+        v >= self.least && v <= f64::MAX
+    }
+}
+
 /// An FMU's variables and everything derived from them once.
 #[derive(Debug)]
 pub struct Table {
@@ -155,10 +173,8 @@ pub struct Table {
     /// Output and input index of each value reference ([`NONE`] where it is neither): the
     /// variables a master reads and writes on every step, found without a `match`.
     pub output_of: Vec<u32>,
-    pub input_of: Vec<u32>,
-    /// The least value of each input (its `min`, or -∞): a master's per-step values above it
-    /// go straight to the unit, the others to its checks.
-    pub input_min: Vec<f64>,
+    /// The input of each value reference, and the least value that goes straight to the unit.
+    pub input_of: Vec<Input>,
     pub capabilities: Capabilities,
     /// The content of the FMU's [`RESOURCE_FILE`].
     pub resource: String,
@@ -174,14 +190,13 @@ impl Table {
             variables.iter().map(|v| Slot { ty: v.ty, role: v.role, causality: v.causality, variability: v.variability }).collect();
         let index = |pick: fn(Role) -> Option<usize>| slots.iter().map(|s| pick(s.role).map_or(NONE, |i| i as u32)).collect();
         let output_of = index(|r| if let Role::Output(i) = r { Some(i) } else { None });
-        let input_of = index(|r| if let Role::Input(i) = r { Some(i) } else { None });
-        let mut input_min = Vec::new();
-        for v in &variables {
-            if let Role::Input(i) = v.role {
-                input_min.resize(input_min.len().max(i + 1), f64::NEG_INFINITY);
-                input_min[i] = v.min.unwrap_or(f64::NEG_INFINITY);
-            }
-        }
+        let input_of = variables
+            .iter()
+            .map(|v| match v.role {
+                Role::Input(i) => Input { index: i as u32, least: v.min.unwrap_or(f64::NEG_INFINITY).max(-f64::MAX) },
+                _ => Input { index: NONE, least: f64::INFINITY },
+            })
+            .collect();
         let derivatives: Vec<&Variable> = variables.iter().filter(|v| v.derivative.is_some()).collect();
         let states = derivatives.iter().map(|v| v.derivative.expect("filtered")).collect();
         let mut text = format!("fmi2|{name}");
@@ -198,7 +213,7 @@ impl Table {
         text += "\nresource|";
         text += &resource;
         let guid = format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, text.as_bytes()));
-        Table { name, description, variables, slots, states, output_of, input_of, input_min, capabilities, resource, guid }
+        Table { name, description, variables, slots, states, output_of, input_of, capabilities, resource, guid }
     }
 
     pub fn variable(&self, name: &str) -> Option<usize> {
@@ -255,19 +270,17 @@ pub trait Unit: Send {
     /// Output `o`.
     fn output(&mut self, o: usize) -> f64;
     /// Every output, where the unit computes them together: the hot path of a master's step.
-    fn output_values(&mut self) -> Option<&[f64]> {
+    fn outputs(&mut self) -> Option<Readout<'_>> {
         None
     }
     /// Sets Real parameters, start values and inputs: all of them, or none.
     fn set_reals(&mut self, changes: &[(Role, f64)]) -> Result<()>;
     /// Sets one input to a finite value.
     fn set_input(&mut self, i: usize, value: f64);
-    /// Sets input `input_of[vrs[k]]` to `values[k]`, every one of them an input and every value
-    /// admissible (the caller has checked): the hot path of a master's step, one call for all.
-    fn set_inputs(&mut self, input_of: &[u32], vrs: &[u32], values: &[f64]) {
-        for (&vr, &value) in vrs.iter().zip(values) {
-            self.set_input(input_of[vr as usize] as usize, value);
-        }
+    /// The inputs, input `i` at `i`, for a caller that writes only admissible values, where
+    /// the unit keeps them together: the hot path of a master's step.
+    fn inputs_mut(&mut self) -> Option<&mut [f64]> {
+        None
     }
     fn integer(&self, _role: Role) -> i32 {
         unreachable!("the table has no Integer variables")

@@ -105,7 +105,7 @@ pub fn linear_dependencies(definition: &Definition, rows: Rows) -> Vec<Vec<(usiz
         let mut unit = generic_unit(definition, set, integers);
         let x: Vec<f64> = (0..table.states.len()).map(|j| generic(j, at)).collect();
         unit.set_states(&x).expect("generic states are finite");
-        let inputs: Vec<(Role, f64)> = (0..table.input_min.len())
+        let inputs: Vec<(Role, f64)> = (0..table.count(Causality::Input))
             .map(|i| (Role::Input(i), unit.generic(Role::Input(i), generic(i, at + usize::from(moved == Some(i))))))
             .collect();
         unit.set_reals(&inputs).expect("generic inputs are admissible");
