@@ -3,44 +3,37 @@
 
 use std::sync::Arc;
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 
 use crate::engine::{Discrete, LANES, Layout, Panels, Product, StepCache, panels_for};
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::system::{Mechanics, Modes, StateSpace};
 
-/// `y = C x + D u`: an output that is a state is read from it, the others are multiplied, all
-/// at once when one is first asked for after a change (a master reads them together), into
-/// the cells after `z` (see [`Simulator`]).
+/// `y = C x + D u`: an output that is a state (a mass's displacement or velocity) is read from
+/// it, the others are multiplied, all at once when one is first asked for after a change (a
+/// master reads them together), into the cells after `z` (see [`Simulator`]).
 #[derive(Clone, Debug)]
 struct Outputs {
-    /// Where each output is in the cells: state `j` at `j`, product row `k` at `z.len() + k`.
-    sources: Vec<u32>,
     /// `[C | D]` of the outputs that are not states, over `z`.
     rows: Panels,
     fresh: bool,
 }
 
+/// Where each output of `model` is in a simulator's cells: state `j` at `j`, the `k`-th of the
+/// others at `z.len() + k`. The same for every parameter value.
+fn output_sources(model: &Model) -> Vec<u32> {
+    let layout = Layout { states: model.states.len(), inputs: model.inputs.len() };
+    let mut others = layout.len()..;
+    let mut source = |o: &crate::model::Output| o.quantity.state(model.dof()).unwrap_or_else(|| others.next().expect("unbounded"));
+    model.outputs.iter().map(|o| u32::try_from(source(o)).expect("a model's sizes fit u32")).collect()
+}
+
 impl Outputs {
-    fn new(layout: Layout, c: &DMatrix<f64>, d: &DMatrix<f64>) -> Outputs {
-        // Output `o` is state `j` when its rows of `C` and `D` are a unit vector and zeros.
-        let state = |o: usize| {
-            let ones: Vec<usize> = (0..c.ncols()).filter(|&j| c[(o, j)] != 0.0).collect();
-            (ones.len() == 1 && c[(o, ones[0])] == 1.0 && d.row(o).iter().all(|&v| v == 0.0)).then(|| ones[0])
-        };
-        let mut others = Vec::new();
-        let sources = (0..c.nrows())
-            .map(|o| {
-                let source = state(o).unwrap_or_else(|| {
-                    others.push(o);
-                    layout.len() + others.len() - 1
-                });
-                u32::try_from(source).expect("a model's outputs and states are counted in u32")
-            })
-            .collect();
-        let rows = Panels::new(layout.widen(&c.select_rows(&others), &d.select_rows(&others)).as_view());
-        Outputs { sources, rows, fresh: false }
+    fn new(layout: Layout, state_space: &StateSpace, sources: &[u32]) -> Outputs {
+        let others: Vec<usize> = (0..sources.len()).filter(|&o| sources[o] as usize >= layout.len()).collect();
+        let (c, d) = (state_space.c.select_rows(&others), state_space.d.select_rows(&others));
+        Outputs { rows: Panels::new(layout.widen(&c, &d).as_view()), fresh: false }
     }
 
     /// How many cells the products take after `z`.
@@ -56,12 +49,6 @@ impl Outputs {
     }
 }
 
-/// Every output at once: output `o` is `cells[sources[o]]`.
-pub struct Readout<'a> {
-    pub cells: &'a [f64],
-    pub sources: &'a [u32],
-}
-
 /// Matrices that follow from the parameters, rebuilt whenever they change.
 #[derive(Clone, Debug)]
 struct Derived {
@@ -72,9 +59,9 @@ struct Derived {
 }
 
 impl Derived {
-    fn new(state_space: StateSpace) -> Derived {
+    fn new(state_space: StateSpace, sources: &[u32]) -> Derived {
         let layout = Layout { states: state_space.a.nrows(), inputs: state_space.b.ncols() };
-        let outputs = Outputs::new(layout, &state_space.c, &state_space.d);
+        let outputs = Outputs::new(layout, &state_space, sources);
         let rates = Product::new(layout, &state_space.a, &state_space.b);
         Derived { state_space, outputs, rates }
     }
@@ -110,6 +97,8 @@ pub struct Simulator {
     du: Vec<f64>,
     /// Whether a slope is set.
     sloped: bool,
+    /// Where each output is in `cells` (see [`output_sources`]).
+    sources: Vec<u32>,
     /// The next state's panels, for sizes without a fixed-size step.
     scratch: Vec<[f64; LANES]>,
     time: f64,
@@ -123,7 +112,8 @@ impl Simulator {
         let n = model.states.len();
         let m = model.inputs.len();
         let parameters = model.defaults();
-        let derived = Derived::new(StateSpace::new(&model, &parameters));
+        let sources = output_sources(&model);
+        let derived = Derived::new(StateSpace::new(&model, &parameters), &sources);
         let layout = Layout { states: n, inputs: m };
         Simulator {
             cells: vec![0.0; layout.len() + derived.outputs.cells()],
@@ -134,6 +124,7 @@ impl Simulator {
             layout,
             du: vec![0.0; m],
             sloped: false,
+            sources,
             scratch: vec![[0.0; LANES]; panels_for(n)],
             time: 0.0,
             modes: None,
@@ -169,7 +160,7 @@ impl Simulator {
             return Err(Error::SingularSystem(names.join(", ")));
         }
         self.parameters = candidate;
-        self.derived = Derived::new(state_space);
+        self.derived = Derived::new(state_space, &self.sources);
         self.cells.resize(self.layout.len() + self.derived.outputs.cells(), 0.0);
         self.modes = None;
         self.steps.clear();
@@ -250,18 +241,24 @@ impl Simulator {
 
     /// `y_i = C_i x + D_i u` at the present state and inputs.
     pub fn output(&mut self, i: usize) -> f64 {
-        let readout = self.outputs();
-        readout.cells[readout.sources[i] as usize]
+        let source = self.sources[i] as usize;
+        self.outputs()[source]
     }
 
-    /// `y = C x + D u` at the present state and inputs.
+    /// The cells with `y = C x + D u` at the present state and inputs: output `i` is at
+    /// [`Simulator::output_sources`]`[i]`.
     #[inline]
-    pub fn outputs(&mut self) -> Readout<'_> {
+    pub fn outputs(&mut self) -> &[f64] {
         let outputs = &mut self.derived.outputs;
         if !outputs.fresh {
             outputs.refresh(&mut self.cells, self.layout);
         }
-        Readout { cells: &self.cells, sources: &outputs.sources }
+        &self.cells
+    }
+
+    /// Where each output is in [`Simulator::outputs`]: the same for every parameter value.
+    pub fn output_sources(&self) -> &[u32] {
+        &self.sources
     }
 
     /// `ẋ_j = A_j x + B_j u`.

@@ -124,9 +124,12 @@ impl StateSpace {
         let mut c = DMatrix::zeros(p, 2 * n);
         let mut d = DMatrix::zeros(p, m);
         for (row, output) in model.outputs.iter().enumerate() {
+            if let Some(j) = output.quantity.state(n) {
+                c[(row, j)] = 1.0;
+                continue;
+            }
             match output.quantity {
-                Quantity::Displacement(i) => c[(row, i)] = 1.0,
-                Quantity::Velocity(i) => c[(row, n + i)] = 1.0,
+                Quantity::Displacement(_) | Quantity::Velocity(_) => unreachable!("a state, set above"),
                 Quantity::Acceleration(i) => {
                     c.row_mut(row).copy_from(&a.row(n + i));
                     d.row_mut(row).copy_from(&b.row(n + i));

@@ -82,7 +82,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         c,
         "fmi2SetDebugLogging",
         ANY_LIVE,
-        || format!("loggingOn={loggingOn}, nCategories={nCategories}"),
+        move || format!("loggingOn={loggingOn}, nCategories={nCategories}"),
         |i| {
             let names = texts(categories, nCategories, "categories")?;
             let names: Vec<Option<&str>> = names.iter().map(|s| s.as_deref()).collect();
@@ -133,7 +133,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    let arguments = || {
+    let arguments = move || {
         format!(
             "toleranceDefined={toleranceDefined}, tolerance={tolerance}, startTime={startTime}, stopTimeDefined={stopTimeDefined}, stopTime={stopTime}"
         )
@@ -164,7 +164,13 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-    with(c, "fmi2GetReal", GETTABLE, || format!("nvr={nvr}"), |i| i.get_real(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?))
+    with(
+        c,
+        "fmi2GetReal",
+        GETTABLE,
+        move || format!("nvr={nvr}"),
+        |i| i.get_real(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?),
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -178,7 +184,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
         c,
         "fmi2GetInteger",
         GETTABLE,
-        || format!("nvr={nvr}"),
+        move || format!("nvr={nvr}"),
         |i| i.get_integer(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?),
     )
 }
@@ -194,7 +200,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
         c,
         "fmi2GetBoolean",
         GETTABLE,
-        || format!("nvr={nvr}"),
+        move || format!("nvr={nvr}"),
         |i| {
             Out(value).slice(nvr, "value")?;
             i.no_booleans(In(vr).slice(nvr, "vr")?)
@@ -208,7 +214,7 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
         c,
         "fmi2GetString",
         GETTABLE,
-        || format!("nvr={nvr}"),
+        move || format!("nvr={nvr}"),
         |i| {
             let out = Out(value).slice(nvr, "value")?;
             let strings = i.get_string(In(vr).slice(nvr, "vr")?)?;
@@ -224,7 +230,7 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    with(c, "fmi2SetReal", SETTABLE, || format!("nvr={nvr}"), |i| i.set_real(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?))
+    with(c, "fmi2SetReal", SETTABLE, move || format!("nvr={nvr}"), |i| i.set_real(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?))
 }
 
 #[unsafe(no_mangle)]
@@ -238,7 +244,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
         c,
         "fmi2SetInteger",
         SETTABLE,
-        || format!("nvr={nvr}"),
+        move || format!("nvr={nvr}"),
         |i| i.set_integer(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?),
     )
 }
@@ -254,7 +260,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
         c,
         "fmi2SetBoolean",
         SETTABLE,
-        || format!("nvr={nvr}"),
+        move || format!("nvr={nvr}"),
         |i| {
             In(value).slice(nvr, "value")?;
             i.no_booleans(In(vr).slice(nvr, "vr")?)
@@ -273,7 +279,7 @@ pub unsafe extern "C" fn fmi2SetString(
         c,
         "fmi2SetString",
         SETTABLE,
-        || format!("nvr={nvr}"),
+        move || format!("nvr={nvr}"),
         |i| {
             let vrs = In(vr).slice(nvr, "vr")?;
             let values = texts(value, nvr, "value")?;
@@ -318,7 +324,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         c,
         "fmi2SerializeFMUstate",
         ANY_LIVE,
-        || format!("size={size}"),
+        move || format!("size={size}"),
         |i| {
             let bytes = i.serialize_state(FMUstate)?;
             if size < bytes.len() {
@@ -344,7 +350,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         c,
         "fmi2DeSerializeFMUstate",
         ANY_LIVE,
-        || format!("size={size}"),
+        move || format!("size={size}"),
         |i| {
             let bytes = In(serializedState.cast::<u8>()).slice(size, "serializedState")?;
             i.deserialize_state(bytes, Out(FMUstate).get("FMUstate")?)
@@ -366,7 +372,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
         c,
         "fmi2GetDirectionalDerivative",
         GETTABLE,
-        || format!("nUnknown={nUnknown}, nKnown={nKnown}"),
+        move || format!("nUnknown={nUnknown}, nKnown={nKnown}"),
         |i| {
             let unknowns = In(vUnknown_ref).slice(nUnknown, "vUnknown_ref")?;
             let knowns = In(vKnown_ref).slice(nKnown, "vKnown_ref")?;
@@ -391,7 +397,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         c,
         "fmi2SetRealInputDerivatives",
         INPUT_DERIVATIVES,
-        || format!("nvr={nvr}"),
+        move || format!("nvr={nvr}"),
         |i| i.set_input_derivatives(In(vr).slice(nvr, "vr")?, In(order).slice(nvr, "order")?, In(value).slice(nvr, "value")?),
     )
 }
@@ -408,7 +414,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
         c,
         "fmi2GetRealOutputDerivatives",
         OUTPUT_DERIVATIVES,
-        || format!("nvr={nvr}"),
+        move || format!("nvr={nvr}"),
         |i| i.get_output_derivatives(In(vr).slice(nvr, "vr")?, In(order).slice(nvr, "order")?, Out(value).slice(nvr, "value")?),
     )
 }
@@ -420,7 +426,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    let arguments = || {
+    let arguments = move || {
         format!(
             "currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize}, noSetFMUStatePriorToCurrentPoint={noSetFMUStatePriorToCurrentPoint}"
         )
@@ -450,7 +456,7 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
         c,
         "fmi2GetStatus",
         STATUS,
-        || format!("s={s}"),
+        move || format!("s={s}"),
         |i| {
             Out(value).get("value")?;
             no_such_status(i, "fmi2GetStatus", s)
@@ -464,7 +470,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
         c,
         "fmi2GetRealStatus",
         STATUS,
-        || format!("s={s}"),
+        move || format!("s={s}"),
         |i| {
             let value = Out(value).get("value")?;
             if s != fmi2LastSuccessfulTime {
@@ -482,7 +488,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKin
         c,
         "fmi2GetIntegerStatus",
         STATUS,
-        || format!("s={s}"),
+        move || format!("s={s}"),
         |i| {
             Out(value).get("value")?;
             no_such_status(i, "fmi2GetIntegerStatus", s)
@@ -496,7 +502,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
         c,
         "fmi2GetBooleanStatus",
         STATUS,
-        || format!("s={s}"),
+        move || format!("s={s}"),
         |i| {
             let value = Out(value).get("value")?;
             if s != fmi2Terminated {
@@ -515,7 +521,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind
         c,
         "fmi2GetStringStatus",
         STATUS,
-        || format!("s={s}"),
+        move || format!("s={s}"),
         |i| {
             Out(value).get("value")?;
             no_such_status(i, "fmi2GetStringStatus", s)
@@ -560,17 +566,23 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    with(c, "fmi2SetTime", EVENT_OR_CONTINUOUS, || format!("time={time}"), |i| i.set_time(time))
+    with(c, "fmi2SetTime", EVENT_OR_CONTINUOUS, move || format!("time={time}"), |i| i.set_time(time))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
-    with(c, "fmi2SetContinuousStates", CONTINUOUS, || format!("nx={nx}"), |i| i.set_continuous_states(In(x).slice(nx, "x")?))
+    with(c, "fmi2SetContinuousStates", CONTINUOUS, move || format!("nx={nx}"), |i| i.set_continuous_states(In(x).slice(nx, "x")?))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
-    with(c, "fmi2GetDerivatives", MODEL_GETTABLE, || format!("nx={nx}"), |i| i.get_derivatives(Out(derivatives).slice(nx, "derivatives")?))
+    with(
+        c,
+        "fmi2GetDerivatives",
+        MODEL_GETTABLE,
+        move || format!("nx={nx}"),
+        |i| i.get_derivatives(Out(derivatives).slice(nx, "derivatives")?),
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -579,14 +591,14 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicator
         c,
         "fmi2GetEventIndicators",
         MODEL_GETTABLE,
-        || format!("ni={ni}"),
+        move || format!("ni={ni}"),
         |i| i.get_event_indicators(Out(eventIndicators).slice(ni, "eventIndicators")?),
     )
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
-    with(c, "fmi2GetContinuousStates", MODEL_GETTABLE, || format!("nx={nx}"), |i| i.get_continuous_states(Out(x).slice(nx, "x")?))
+    with(c, "fmi2GetContinuousStates", MODEL_GETTABLE, move || format!("nx={nx}"), |i| i.get_continuous_states(Out(x).slice(nx, "x")?))
 }
 
 #[unsafe(no_mangle)]
@@ -595,7 +607,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_n
         c,
         "fmi2GetNominalsOfContinuousStates",
         NOMINALS,
-        || format!("nx={nx}"),
+        move || format!("nx={nx}"),
         |i| i.get_nominals(Out(x_nominal).slice(nx, "x_nominal")?),
     )
 }

@@ -122,7 +122,7 @@ impl Instance {
     ) -> fmi2Status {
         let outcome = catch_unwind(AssertUnwindSafe(|| {
             if self.logger.logs_calls() {
-                self.log_call(function, &arguments());
+                self.log_call(function, arguments);
             }
             if allowed.interface().is_some_and(|i| i != self.interface) || !allowed.admits(self.state, self.interface) {
                 return self.out_of_sequence(function, allowed);
@@ -137,7 +137,8 @@ impl Instance {
 
     #[cold]
     #[inline(never)]
-    fn log_call(&self, function: &str, arguments: &str) {
+    fn log_call(&self, function: &str, arguments: impl FnOnce() -> String) {
+        let arguments = arguments();
         self.log(fmi2OK, Category::Calls, &format!("{function}({arguments})"));
     }
 

@@ -76,7 +76,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
         instance,
         "fmi3SetDebugLogging",
         ANY_LIVE,
-        || format!("loggingOn={loggingOn}, nCategories={nCategories}"),
+        move || format!("loggingOn={loggingOn}, nCategories={nCategories}"),
         |i| {
             let names = texts(categories, nCategories, "categories")?;
             let names: Vec<Option<&str>> = names.iter().map(|s| s.as_deref()).collect();
@@ -202,7 +202,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     stopTimeDefined: fmi3Boolean,
     stopTime: fmi3Float64,
 ) -> fmi3Status {
-    let arguments = || {
+    let arguments = move || {
         format!(
             "toleranceDefined={toleranceDefined}, tolerance={tolerance}, startTime={startTime}, stopTimeDefined={stopTimeDefined}, stopTime={stopTime}"
         )
@@ -247,7 +247,7 @@ fn scalars(
         c,
         function,
         allowed,
-        || format!("nValueReferences={n_value_references}, nValues={n_values}"),
+        move || format!("nValueReferences={n_value_references}, nValues={n_values}"),
         |i| {
             Instance::scalars(n_value_references, n_values)?;
             body(i)
@@ -420,7 +420,7 @@ pub unsafe extern "C" fn fmi3GetClock(
         instance,
         "fmi3GetClock",
         CLOCKS,
-        || format!("nValueReferences={nValueReferences}"),
+        move || format!("nValueReferences={nValueReferences}"),
         |i| {
             Out(values).slice(nValueReferences, "values")?;
             i.none_of(In(valueReferences).slice(nValueReferences, "valueReferences")?, "Clock")
@@ -439,7 +439,7 @@ pub unsafe extern "C" fn fmi3SetClock(
         instance,
         "fmi3SetClock",
         CLOCKS,
-        || format!("nValueReferences={nValueReferences}"),
+        move || format!("nValueReferences={nValueReferences}"),
         |i| {
             In(values).slice(nValueReferences, "values")?;
             i.none_of(In(valueReferences).slice(nValueReferences, "valueReferences")?, "Clock")
@@ -461,7 +461,7 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
         instance,
         "fmi3GetNumberOfVariableDependencies",
         ANY_LIVE,
-        || format!("valueReference={valueReference}"),
+        move || format!("valueReference={valueReference}"),
         |_| {
             Out(nDependencies).get("nDependencies")?;
             Err(NO_PER_ELEMENT.into())
@@ -483,7 +483,7 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
         instance,
         "fmi3GetVariableDependencies",
         ANY_LIVE,
-        || format!("dependent={dependent}, nDependencies={nDependencies}"),
+        move || format!("dependent={dependent}, nDependencies={nDependencies}"),
         |_| Err(NO_PER_ELEMENT.into()),
     )
 }
@@ -525,7 +525,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
         instance,
         "fmi3SerializeFMUState",
         ANY_LIVE,
-        || format!("size={size}"),
+        move || format!("size={size}"),
         |i| {
             let bytes = i.serialize_state(FMUState)?;
             if size < bytes.len() {
@@ -550,7 +550,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         instance,
         "fmi3DeserializeFMUState",
         ANY_LIVE,
-        || format!("size={size}"),
+        move || format!("size={size}"),
         |i| {
             let bytes = In(serializedState).slice(size, "serializedState")?;
             i.deserialize_state(bytes, Out(FMUState).get("FMUState")?)
@@ -569,7 +569,7 @@ fn partials(
     (unknowns, n_unknowns, knowns, n_knowns): (*const fmi3ValueReference, usize, *const fmi3ValueReference, usize),
     (seed, n_seed, sensitivity, n_sensitivity): (*const fmi3Float64, usize, *mut fmi3Float64, usize),
 ) -> fmi3Status {
-    let arguments = || format!("nUnknowns={n_unknowns}, nKnowns={n_knowns}, nSeed={n_seed}, nSensitivity={n_sensitivity}");
+    let arguments = move || format!("nUnknowns={n_unknowns}, nKnowns={n_knowns}, nSeed={n_seed}, nSensitivity={n_sensitivity}");
     with(instance, function, PARTIALS, arguments, |i| {
         let (seeds, sensitivities) = if adjoint { (n_unknowns, n_knowns) } else { (n_knowns, n_unknowns) };
         if n_seed != seeds || n_sensitivity != sensitivities {
@@ -642,7 +642,7 @@ macro_rules! clock_timing {
     ($($function:ident($($array:ident: *mut $ty:ty),*);)*) => {$(
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $function(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, $($array: *mut $ty),*) -> fmi3Status {
-            with(instance, stringify!($function), CLOCK_TIMING, || format!("nValueReferences={nValueReferences}"), |i| {
+            with(instance, stringify!($function), CLOCK_TIMING, move || format!("nValueReferences={nValueReferences}"), |i| {
                 $(Out($array).slice(nValueReferences, stringify!($array))?;)*
                 i.none_of(In(valueReferences).slice(nValueReferences, "valueReferences")?, "Clock")
             })
@@ -662,7 +662,7 @@ macro_rules! set_clock_timing {
     ($($function:ident($($array:ident: *const $ty:ty),*);)*) => {$(
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $function(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, $($array: *const $ty),*) -> fmi3Status {
-            with(instance, stringify!($function), CLOCK_TIMING, || format!("nValueReferences={nValueReferences}"), |i| {
+            with(instance, stringify!($function), CLOCK_TIMING, move || format!("nValueReferences={nValueReferences}"), |i| {
                 $(In($array).slice(nValueReferences, stringify!($array))?;)*
                 i.none_of(In(valueReferences).slice(nValueReferences, "valueReferences")?, "Clock")
             })
@@ -735,7 +735,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-    with(instance, "fmi3SetTime", CONTINUOUS, || format!("time={time}"), |i| i.set_time(time))
+    with(instance, "fmi3SetTime", CONTINUOUS, move || format!("time={time}"), |i| i.set_time(time))
 }
 
 #[unsafe(no_mangle)]
@@ -748,7 +748,7 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
         instance,
         "fmi3SetContinuousStates",
         CONTINUOUS,
-        || format!("nContinuousStates={nContinuousStates}"),
+        move || format!("nContinuousStates={nContinuousStates}"),
         |i| i.set_continuous_states(In(continuousStates).slice(nContinuousStates, "continuousStates")?),
     )
 }
@@ -763,7 +763,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
         instance,
         "fmi3GetContinuousStateDerivatives",
         MODEL_GETTABLE,
-        || format!("nContinuousStates={nContinuousStates}"),
+        move || format!("nContinuousStates={nContinuousStates}"),
         |i| i.get_derivatives(Out(derivatives).slice(nContinuousStates, "derivatives")?),
     )
 }
@@ -778,7 +778,7 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
         instance,
         "fmi3GetEventIndicators",
         MODEL_GETTABLE,
-        || format!("nEventIndicators={nEventIndicators}"),
+        move || format!("nEventIndicators={nEventIndicators}"),
         |i| {
             Out(eventIndicators).slice(nEventIndicators, "eventIndicators")?;
             i.get_event_indicators(nEventIndicators)
@@ -796,7 +796,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
         instance,
         "fmi3GetContinuousStates",
         MODEL_GETTABLE,
-        || format!("nContinuousStates={nContinuousStates}"),
+        move || format!("nContinuousStates={nContinuousStates}"),
         |i| i.get_continuous_states(Out(continuousStates).slice(nContinuousStates, "continuousStates")?),
     )
 }
@@ -811,7 +811,7 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
         instance,
         "fmi3GetNominalsOfContinuousStates",
         MODEL_GETTABLE,
-        || format!("nContinuousStates={nContinuousStates}"),
+        move || format!("nContinuousStates={nContinuousStates}"),
         |i| i.get_nominals(Out(nominals).slice(nContinuousStates, "nominals")?),
     )
 }
@@ -865,7 +865,7 @@ pub unsafe extern "C" fn fmi3DoStep(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
-    let arguments = || {
+    let arguments = move || {
         format!(
             "currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize}, noSetFMUStatePriorToCurrentPoint={noSetFMUStatePriorToCurrentPoint}"
         )
@@ -925,7 +925,7 @@ pub unsafe extern "C" fn fmi3ActivateModelPartition(
         instance,
         "fmi3ActivateModelPartition",
         SCHEDULED,
-        || format!("clockReference={clockReference}, activationTime={activationTime}"),
+        move || format!("clockReference={clockReference}, activationTime={activationTime}"),
         |_| Ok(()),
     )
 }

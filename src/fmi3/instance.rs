@@ -157,7 +157,7 @@ impl Instance {
         body: impl FnOnce(&mut Instance) -> Result<T>,
     ) -> std::result::Result<T, fmi3Status> {
         if self.logger.logs_calls() {
-            self.log_call(function, &arguments());
+            self.log_call(function, arguments);
         }
         self.run(function, allowed, body)
     }
@@ -183,7 +183,8 @@ impl Instance {
 
     #[cold]
     #[inline(never)]
-    fn log_call(&self, function: &str, arguments: &str) {
+    fn log_call(&self, function: &str, arguments: impl FnOnce() -> String) {
+        let arguments = arguments();
         self.log(fmi3OK, Category::Calls, &format!("{function}({arguments})"));
     }
 

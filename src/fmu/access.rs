@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use super::{Known, NONE, Role, Slot, Table, Type, Unit, Unknown};
+use super::{Input, Known, NONE, Readout, Role, Slot, Table, Type, Unit, Unknown};
 use crate::error::{Error, Result};
 
 /// How a set reaches the unit.
@@ -79,21 +79,26 @@ impl Access {
 
     #[inline]
     pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
-        // A master's per-step call reads outputs only: one check each, one call for all; the
-        // first other variable sends the whole call to the general path.
-        if let Some(y) = self.unit.outputs() {
-            let output_of = &self.table.output_of;
-            let read = vrs.iter().zip(values.iter_mut()).all(|(&vr, value)| match output_of.get(vr as usize) {
-                Some(&o) if o != NONE => {
-                    *value = y.cells[y.sources[o as usize] as usize];
-                    true
-                }
-                _ => false,
-            });
-            if read {
-                return Ok(());
+        if self.get_outputs(vrs, values) { Ok(()) } else { self.get_reals_one_by_one(vrs, values) }
+    }
+
+    /// A master's per-step call: outputs only, which the unit computes together, one check
+    /// each; `false` for any other variable (or unit), which sends the whole call to the
+    /// general path.
+    #[inline(always)]
+    fn get_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
+        let Some(Readout { cells, cell_of }) = self.unit.outputs() else { return false };
+        vrs.iter().zip(values).all(|(&vr, value)| match cell_of.get(vr as usize).and_then(|&cell| cells.get(cell as usize)) {
+            Some(&y) => {
+                *value = y;
+                true
             }
-        }
+            None => false,
+        })
+    }
+
+    #[inline(never)]
+    fn get_reals_one_by_one(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         for (&vr, value) in vrs.iter().zip(values) {
             match self.table().output_of.get(vr as usize) {
                 Some(&o) if o != NONE => *value = self.unit.output(o as usize),
@@ -109,17 +114,27 @@ impl Access {
     /// Sets all values or, if one is refused, none.
     #[inline]
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64], rule: Rule) -> Result<()> {
-        // Inputs are settable wherever a layer allows sets at all: the master's per-step call
-        // needs only the check of its values, once each.
-        let input_of = &self.table.input_of;
-        if vrs.iter().zip(values).all(|(&vr, &v)| input_of.get(vr as usize).is_some_and(|input| input.admits(v))) {
-            let inputs = vrs.iter().map(|&vr| input_of[vr as usize].index as usize).zip(values);
-            match self.unit.inputs_mut() {
-                Some(cells) => inputs.for_each(|(i, &v)| cells[i] = v),
-                None => inputs.for_each(|(i, &v)| self.unit.set_input(i, v)),
-            }
-            return Ok(());
+        if self.set_inputs(vrs, values) { Ok(()) } else { self.set_reals_checked(vrs, values, rule) }
+    }
+
+    /// A master's per-step call: inputs only (settable wherever a layer allows sets at all),
+    /// each value admissible, one check each; `false`, changing nothing, for anything else.
+    #[inline(always)]
+    fn set_inputs(&mut self, vrs: &[u32], values: &[f64]) -> bool {
+        let input_of: &[Input] = &self.table.input_of;
+        if !vrs.iter().zip(values).all(|(&vr, &v)| input_of.get(vr as usize).is_some_and(|input| input.admits(v))) {
+            return false;
         }
+        let inputs = vrs.iter().map(|&vr| input_of[vr as usize].index as usize).zip(values);
+        match self.unit.inputs_mut() {
+            Some(cells) => inputs.for_each(|(i, &v)| cells[i] = v),
+            None => inputs.for_each(|(i, &v)| self.unit.set_input(i, v)),
+        }
+        true
+    }
+
+    #[inline(never)]
+    fn set_reals_checked(&mut self, vrs: &[u32], values: &[f64], rule: Rule) -> Result<()> {
         let mut changes = Vec::with_capacity(vrs.len());
         let mut states = Vec::new();
         for (&vr, &value) in vrs.iter().zip(values) {

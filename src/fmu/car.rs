@@ -3,11 +3,11 @@
 use std::sync::Arc;
 
 use super::state::{Reader, Writer};
-use super::{Capabilities, Causality, Initial, Known, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
+use super::{Capabilities, Causality, Initial, Known, NONE, Readout, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
 use crate::error::{Error, Result};
 use crate::model::{Bound, Model, Quantity};
 use crate::si::Unit as SiUnit;
-use crate::simulator::{Readout, Simulator, Snapshot};
+use crate::simulator::{Simulator, Snapshot};
 
 /// The highest output derivative order served: exact from the state space.
 pub const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 3;
@@ -162,11 +162,17 @@ pub fn table(model: &Model, resource: String) -> Table {
 pub struct Car {
     table: Arc<Table>,
     sim: Simulator,
+    /// Where the output with each value reference is in the simulator's cells ([`NONE`] for
+    /// any other variable): fixed by the model.
+    cell_of: Arc<[u32]>,
 }
 
 impl Car {
     pub fn new(table: Arc<Table>, model: Arc<Model>) -> Car {
-        Car { table, sim: Simulator::new(model) }
+        let sim = Simulator::new(model);
+        let sources = sim.output_sources();
+        let cell_of = table.output_of.iter().map(|&o| if o == NONE { NONE } else { sources[o as usize] }).collect();
+        Car { table, sim, cell_of }
     }
 
     fn model(&self) -> &Model {
@@ -229,7 +235,7 @@ impl Unit for Car {
     }
 
     fn outputs(&mut self) -> Option<Readout<'_>> {
-        Some(self.sim.outputs())
+        Some(Readout { cells: self.sim.outputs(), cell_of: &self.cell_of })
     }
 
     #[inline]
@@ -303,6 +309,6 @@ impl Unit for Car {
             time: r.f64()?,
         };
         let sim = Simulator::restore(self.sim.model().clone(), &snapshot)?;
-        Ok(Box::new(Car { table: self.table.clone(), sim }))
+        Ok(Box::new(Car { table: self.table.clone(), sim, cell_of: self.cell_of.clone() }))
     }
 }

@@ -21,7 +21,6 @@ pub use catalog::Definition;
 
 use crate::error::Result;
 use crate::si::Unit as SiUnit;
-use crate::simulator::Readout;
 
 /// The name of the file in an FMU's `resources/` folder that says what the FMU simulates (for a
 /// car, its model file); its content is part of the GUID.
@@ -140,6 +139,13 @@ impl Edition {
 
 /// No index, in [`Table::output_of`] and [`Table::input_of`].
 pub const NONE: u32 = u32::MAX;
+
+/// Every output of a unit at once, by value reference: the output with value reference `vr` is
+/// `cells[cell_of[vr]]`; an entry past the cells (such as [`NONE`]) is no output.
+pub struct Readout<'a> {
+    pub cells: &'a [f64],
+    pub cell_of: &'a [u32],
+}
 
 /// A value reference as an input: a master's per-step value `v` with `least ≤ v ≤ f64::MAX`
 /// is admissible and goes straight to input `index`; anything else (not finite, below the

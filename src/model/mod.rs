@@ -217,6 +217,18 @@ pub enum Quantity {
     Point(usize, u8),
 }
 
+impl Quantity {
+    /// The state that an output of this quantity is, in a model of `dof` degrees of freedom
+    /// (`x = [q, q̇]`): a mass's displacement or velocity.
+    pub fn state(self, dof: usize) -> Option<usize> {
+        match self {
+            Quantity::Displacement(i) => Some(i),
+            Quantity::Velocity(i) => Some(dof + i),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Output {
     pub name: String,
