@@ -297,7 +297,7 @@ impl Simulator {
 
     /// [`Simulator::step`] from `start`, the master's communication point: equal to the
     /// present time but for roundoff, so that the time follows the master without drifting.
-    #[inline]
+    #[inline(always)]
     pub fn step_from(&mut self, start: f64, h: f64) -> Result<()> {
         // Comparisons that NaN fails.
         if !(h > 0.0 && h <= f64::MAX) {

@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use super::{Input, Known, NONE, Readout, Role, Slot, Table, Type, Unit, Unknown};
+use super::{Input, Known, NONE, Role, Slot, Table, Type, Unit, Unknown};
 use crate::error::{Error, Result};
 
 /// How a set reaches the unit.
@@ -79,22 +79,9 @@ impl Access {
 
     #[inline]
     pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
-        if self.get_outputs(vrs, values) { Ok(()) } else { self.get_reals_one_by_one(vrs, values) }
-    }
-
-    /// A master's per-step call: outputs only, which the unit computes together, one check
-    /// each; `false` for any other variable (or unit), which sends the whole call to the
-    /// general path.
-    #[inline(always)]
-    fn get_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
-        let Some(Readout { cells, cell_of }) = self.unit.outputs() else { return false };
-        vrs.iter().zip(values).all(|(&vr, value)| match cell_of.get(vr as usize).and_then(|&cell| cells.get(cell as usize)) {
-            Some(&y) => {
-                *value = y;
-                true
-            }
-            None => false,
-        })
+        // A master's per-step call reads outputs only, in one call to the unit; any other
+        // variable sends the whole call to the general path.
+        if self.unit.read_outputs(vrs, values) { Ok(()) } else { self.get_reals_one_by_one(vrs, values) }
     }
 
     #[inline(never)]

@@ -3,7 +3,7 @@
 use std::sync::Arc;
 
 use super::state::{Reader, Writer};
-use super::{Capabilities, Causality, Initial, Known, NONE, Readout, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
+use super::{Capabilities, Causality, Initial, Known, NONE, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
 use crate::error::{Error, Result};
 use crate::model::{Bound, Model, Quantity};
 use crate::si::Unit as SiUnit;
@@ -234,8 +234,16 @@ impl Unit for Car {
         Ok(())
     }
 
-    fn outputs(&mut self) -> Option<Readout<'_>> {
-        Some(Readout { cells: self.sim.outputs(), cell_of: &self.cell_of })
+    fn read_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
+        let (cells, cell_of) = (self.sim.outputs(), &self.cell_of);
+        // A cell past the end (NONE) is no output.
+        vrs.iter().zip(values).all(|(&vr, value)| match cell_of.get(vr as usize).and_then(|&cell| cells.get(cell as usize)) {
+            Some(&y) => {
+                *value = y;
+                true
+            }
+            None => false,
+        })
     }
 
     #[inline]

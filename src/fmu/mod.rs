@@ -140,13 +140,6 @@ impl Edition {
 /// No index, in [`Table::output_of`] and [`Table::input_of`].
 pub const NONE: u32 = u32::MAX;
 
-/// Every output of a unit at once, by value reference: the output with value reference `vr` is
-/// `cells[cell_of[vr]]`; an entry past the cells (such as [`NONE`]) is no output.
-pub struct Readout<'a> {
-    pub cells: &'a [f64],
-    pub cell_of: &'a [u32],
-}
-
 /// A value reference as an input: a master's per-step value `v` with `least ≤ v ≤ f64::MAX`
 /// is admissible and goes straight to input `index`; anything else (not finite, below the
 /// input's `min`, or for a variable that is no input, whose `least` is +∞) takes the checked
@@ -275,9 +268,11 @@ pub trait Unit: Send {
     fn real(&mut self, role: Role) -> f64;
     /// Output `o`.
     fn output(&mut self, o: usize) -> f64;
-    /// Every output, where the unit computes them together: the hot path of a master's step.
-    fn outputs(&mut self) -> Option<Readout<'_>> {
-        None
+    /// Reads the outputs with value references `vrs` into `values`, where the unit computes
+    /// them together: the hot path of a master's step. `false` when one of `vrs` is not an
+    /// output (or the unit has no such path): the caller then reads them one by one.
+    fn read_outputs(&mut self, _vrs: &[u32], _values: &mut [f64]) -> bool {
+        false
     }
     /// Sets Real parameters, start values and inputs: all of them, or none.
     fn set_reals(&mut self, changes: &[(Role, f64)]) -> Result<()>;
