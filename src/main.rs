@@ -208,8 +208,8 @@ enum Command {
         common: Common,
     },
     /// Ride metrics of many designs in parallel: a grid, a random or Latin-hypercube sample over
-    /// --vary ranges, or a CSV of designs; CSV and JSON per design, a carpet plot and the
-    /// Pareto front of comfort, road holding and suspension travel.
+    /// --vary ranges, or a CSV of designs; CSV, Parquet and JSON per design, a carpet plot and
+    /// the Pareto front of comfort, road holding and suspension travel.
     #[command(
         after_help = "Example:\n  ridefmu sweep QuarterCar2DOF --road-class C --speed 50km/h --vary suspension.damping=500..3000 --grid 20"
     )]
@@ -242,6 +242,10 @@ enum Command {
         /// Write every design's metrics to this CSV file.
         #[arg(long, value_name = "FILE.csv")]
         out: Option<PathBuf>,
+        /// Write the CSV's columns to this Parquet file (typed: INT64, DOUBLE, BOOLEAN, UTF-8;
+        /// null where the CSV cell is empty).
+        #[arg(long, value_name = "FILE.parquet")]
+        parquet: Option<PathBuf>,
         /// Write every design's metrics and the Pareto front to this JSON file.
         #[arg(long, value_name = "FILE.json")]
         json: Option<PathBuf>,
@@ -449,7 +453,7 @@ fn run(command: Command) -> Result<()> {
             let model = ridefmu::analysis::ride::with_driver(&car, x, y)?;
             ride::run(&model, &parameters, &road, common.json)
         }
-        Command::Sweep { model, road, seat, grid, random, lhs, designs, seed, vary, out, json, plot, model_file, set } => {
+        Command::Sweep { model, road, seat, grid, random, lhs, designs, seed, vary, out, parquet, json, plot, model_file, set } => {
             let chosen = args::model(model.as_deref(), model_file.as_deref())?;
             let parameters = args::parameters(&chosen.model, &args::assignments(&chosen.model, &set)?, false)?;
             let road = road.road()?;
@@ -462,7 +466,7 @@ fn run(command: Command) -> Result<()> {
                 (None, None, None) => None,
                 _ => return Err(Error::Invalid("give one of --grid, --random and --lhs".into())),
             };
-            sweep::run(&model, &parameters, &road, &sweep::Options { vary, sampling, designs, seed, out, json, plot })
+            sweep::run(&model, &parameters, &road, &sweep::Options { vary, sampling, designs, seed, out, parquet, json, plot })
         }
         Command::Simulate {
             model,

@@ -11,6 +11,7 @@ pub mod report;
 pub mod ride;
 pub mod simulate;
 pub mod sweep;
+pub mod table;
 
 /// Scientific notation with a signed two-digit exponent, as engineers read it: `1.035e+00`.
 pub fn sci(x: f64, digits: usize) -> String {

@@ -1,5 +1,5 @@
-//! `ridefmu sweep`: the ride metrics of many designs of one model, in parallel, as CSV and JSON,
-//! with a carpet plot and the Pareto front.
+//! `ridefmu sweep`: the ride metrics of many designs of one model, in parallel, as CSV, Parquet
+//! and JSON, with a carpet plot and the Pareto front.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -14,6 +14,7 @@ use serde_json::{Map, Value, json};
 use super::plot;
 use super::ride::Road;
 use super::sci;
+use super::table::{self, Cells, Column};
 
 pub struct Options {
     /// `NAME=LOW..HIGH` each.
@@ -23,6 +24,7 @@ pub struct Options {
     pub designs: Option<PathBuf>,
     pub seed: u64,
     pub out: Option<PathBuf>,
+    pub parquet: Option<PathBuf>,
     pub json: Option<PathBuf>,
     pub plot: Option<PathBuf>,
 }
@@ -159,8 +161,14 @@ pub fn run(model: &Model, base: &[f64], road: &Road, options: &Options) -> Resul
     if front.len() > 12 {
         println!("… {} more on the front (see the CSV's pareto column)", front.len() - 12);
     }
-    if let Some(path) = &options.out {
-        write_csv(path, &names, &designs, &outcomes, &objectives, &on_front, &metric_columns)?;
+    if options.out.is_some() || options.parquet.is_some() {
+        let columns = table(&names, &designs, &outcomes, &objectives, &on_front, &metric_columns);
+        if let Some(path) = &options.out {
+            table::write_csv(path, &columns)?;
+        }
+        if let Some(path) = &options.parquet {
+            table::write_parquet(path, &columns)?;
+        }
     }
     if let Some(path) = &options.json {
         write_json(path, model, road, &names, &designs, &outcomes, &front, elapsed)?;
@@ -182,37 +190,35 @@ fn report_bad(outcomes: &[Outcome]) {
     }
 }
 
-fn write_csv(
-    path: &Path,
+/// The table the CSV and the Parquet file hold: a row a design, its index, the varied
+/// parameters, the metrics and objectives (none for a bad design), the Pareto flag and the
+/// reason a design is bad.
+fn table(
     names: &[String],
     designs: &[Vec<f64>],
     outcomes: &[Outcome],
     objectives: &[Option<[f64; 3]>],
     on_front: &[bool],
     metric_columns: &[String],
-) -> Result<()> {
-    let io = |e: csv::Error| Error::Invalid(format!("{}: {e}", path.display()));
-    let mut w = csv::Writer::from_path(path).map_err(io)?;
-    let fixed = ["comfort", "road_holding", "suspension_travel", "pareto", "error"];
-    let header =
-        std::iter::once("design").chain(names.iter().map(String::as_str)).chain(metric_columns.iter().map(String::as_str)).chain(fixed);
-    w.write_record(header).map_err(io)?;
-    let blank = || std::iter::repeat_n(String::new(), metric_columns.len() + 3);
-    for (i, (row, outcome)) in designs.iter().zip(outcomes).enumerate() {
-        let mut record: Vec<String> = std::iter::once(i.to_string()).chain(row.iter().map(|v| v.to_string())).collect();
-        match outcome {
-            Ok(metrics) => {
-                record.extend(values(metrics).iter().chain(objectives[i].iter().flatten()).map(|v| v.to_string()));
-                record.extend([u8::from(on_front[i]).to_string(), String::new()]);
-            }
-            Err(e) => {
-                record.extend(blank());
-                record.extend(["0".to_string(), e.clone()]);
-            }
-        }
-        w.write_record(&record).map_err(io)?;
-    }
-    w.flush().map_err(|e| Error::io(path, e))
+) -> Vec<Column> {
+    let metrics: Vec<Option<Vec<f64>>> = outcomes.iter().map(|o| o.as_ref().ok().map(|m| values(m))).collect();
+    let mut columns = vec![Column::new("design", Cells::Index((0..designs.len() as i64).collect()))];
+    columns.extend(names.iter().enumerate().map(|(j, name)| Column::new(name, Cells::Number(designs.iter().map(|row| row[j]).collect()))));
+    columns.extend(
+        metric_columns
+            .iter()
+            .enumerate()
+            .map(|(j, name)| Column::new(name, Cells::MaybeNumber(metrics.iter().map(|m| m.as_ref().map(|m| m[j])).collect()))),
+    );
+    columns.extend(
+        ["comfort", "road_holding", "suspension_travel"]
+            .into_iter()
+            .enumerate()
+            .map(|(k, name)| Column::new(name, Cells::MaybeNumber(objectives.iter().map(|o| o.map(|o| o[k])).collect()))),
+    );
+    columns.push(Column::new("pareto", Cells::Flag(on_front.to_vec())));
+    columns.push(Column::new("error", Cells::MaybeText(outcomes.iter().map(|o| o.as_ref().err().cloned()).collect())));
+    columns
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -1,10 +1,14 @@
-"""`ridefmu sweep`: each row is the `ride` of its design, bad designs are reported per row, and
-the Pareto front is the set of designs no other dominates."""
+"""`ridefmu sweep`: each row is the `ride` of its design, bad designs are reported per row, the
+Pareto front is the set of designs no other dominates, and the Parquet file is the CSV, typed."""
 
 import csv
 import json
+import math
+import struct
 
 import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
 import pytest
 
 import cli
@@ -57,6 +61,40 @@ def test_bad_designs_are_reported_per_row_and_the_rest_go_on(tmp_path):
     table = rows(out)
     assert "no damper reaches" in table[0]["error"] and table[1]["error"] == ""
     assert float(table[1]["body.a.rms"]) > 0
+
+
+def test_the_parquet_file_is_the_csv_typed(tmp_path):
+    designs = tmp_path / "designs.csv"
+    designs.write_text("body.mass,suspension.damping\n300,1500\n-5,1500\n300,abc\n400,800\n")
+    out, parquet = tmp_path / "sweep.csv", tmp_path / "sweep.parquet"
+    done = cli.run("sweep", "QuarterCar2DOF", *ROAD, "--white", "--set", "rayleigh.beta=0", "--designs", designs,
+                   "--out", out, "--parquet", parquet)
+    assert done.returncode == 0, done.stderr
+    table, parsed = rows(out), pq.read_table(parquet)
+    assert parsed.column_names == list(table[0])
+    fixed = {"design": (pa.int64(), False), "body.mass": (pa.float64(), False), "suspension.damping": (pa.float64(), False),
+             "pareto": (pa.bool_(), False), "error": (pa.string(), True)}
+    for field in parsed.schema:
+        # Metrics and objectives are doubles, null for a bad design.
+        assert (field.type, field.nullable) == fixed.get(field.name, (pa.float64(), True)), field
+    bits = lambda x: struct.pack("<d", x)
+    for name in parsed.column_names:
+        for i, (value, row) in enumerate(zip(parsed.column(name).to_pylist(), table)):
+            cell, at = row[name], (i, name, row[name])
+            if value is None:
+                assert cell == "", at
+            elif isinstance(value, bool):
+                assert cell == ("1" if value else "0"), at
+            elif isinstance(value, float):
+                # Shortest round-trip decimals (or NaN, inf) in the CSV: the same bits back.
+                assert bits(value) == bits(float(cell)) or (math.isnan(value) and math.isnan(float(cell))), at
+            elif isinstance(value, int):
+                assert value == int(cell), at
+            else:
+                assert value == cell != "", at
+    errors = parsed.column("error").to_pylist()
+    assert "body.mass = -5" in errors[1] and "\"abc\" is not a number" in errors[2] and errors[0] is None
+    assert parsed.column("comfort").null_count == 2 and math.isnan(parsed.column("suspension.damping")[2].as_py())
 
 
 def test_unknown_names_and_ranges_are_one_clear_line():
