@@ -5,6 +5,7 @@ loop's exact spectral RMS values; semi-active laws never push (force x damper ve
 every sample); and the eFMI M06 quarter vehicle is compared passive against skyhook."""
 
 import csv
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -174,6 +175,33 @@ def test_compare_gives_the_exact_rows_of_the_band_limited_road():
     # The semi-active rows are runs (their laws are checked above): present and finite.
     for label in ["semi-active skyhook", "acceleration-driven damper"]:
         assert rows[label]["method"] == "simulated" and all(np.isfinite(rows[label][k]) for k in names)
+
+
+def test_compare_carpet_plot_draws_the_json_carpet(tmp_path):
+    """compare's SVG carpet: one line per skyhook gain (over the passive dampings) and one per
+    passive damping (over the gains), whose vertices are the JSON carpet's (Wk RMS, tire load
+    RMS) pairs under one affine map of the axes, to the pixel the SVG rounds to."""
+    figure = tmp_path / "carpet.svg"
+    document = cli.json_of("compare", "QuarterCar2DOF", "--duration", "2", "--fmu-dir", fmus.FMU_DIR, "--plot", figure)
+    carpet = document["carpet"]
+    gains = sorted({c["skyhook"] for c in carpet})
+    dampings = sorted({c["passive"] for c in carpet})
+    at = {(c["skyhook"], c["passive"]): (c["body.a_wk"], c["tire.force"]) for c in carpet}
+    # The data series are the thick lines with a vertex per grid value (the axes and ticks
+    # are one pixel wide, the legend's samples have two vertices).
+    lines = [[tuple(map(float, p.split(","))) for p in e.get("points").split()]
+             for e in ET.parse(figure).getroot().iter() if e.tag.endswith("polyline") and e.get("stroke-width") == "2"]
+    lines = [line for line in lines if len(line) > 2]
+    expected = [[at[(g, c)] for c in dampings] for g in gains] + [[at[(g, c)] for g in gains] for c in dampings]
+    assert [len(line) for line in lines] == [len(e) for e in expected]
+    pixels = np.array([p for line in lines for p in line])
+    data = np.array([p for e in expected for p in e])
+    for axis in range(2):
+        fit = np.polyfit(data[:, axis], pixels[:, axis], 1)
+        # Vertices are rounded to whole pixels: within half a pixel of the map, plus the fit's
+        # own share of that rounding.
+        assert np.abs(np.polyval(fit, data[:, axis]) - pixels[:, axis]).max() <= 1.0, axis
+    assert np.polyfit(data[:, 1], pixels[:, 1], 1)[0] < 0, "tire load grows upwards"
 
 
 def read_run(path):
