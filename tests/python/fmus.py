@@ -1,9 +1,11 @@
 """The packaged FMUs, driven through fmpy: the shipped units (fmu/, built by `cargo run
 --release`) and the example model files (examples/models/, packaged here once per change)."""
 
+import contextlib
 import os
 import pathlib
 import subprocess
+import tempfile
 import zipfile
 
 import fmpy
@@ -126,3 +128,19 @@ class Slave:
     def close(self):
         self.fmu.terminate()
         self.fmu.freeInstance()
+
+
+@contextlib.contextmanager
+def ecos_scratch():
+    """TMPDIR, for the block, a folder removed afterwards: ecos unpacks each system and FMU it
+    loads into a temporary folder of its own that it leaves behind."""
+    previous = os.environ.get("TMPDIR")
+    with tempfile.TemporaryDirectory() as scratch:
+        os.environ["TMPDIR"] = scratch
+        try:
+            yield
+        finally:
+            if previous is None:
+                del os.environ["TMPDIR"]
+            else:
+                os.environ["TMPDIR"] = previous

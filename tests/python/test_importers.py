@@ -87,32 +87,33 @@ def test_ecos(model):
 
 def run_ecos(model, path):
     """Runs the FMU at `path` (of `model`) in ecos and checks it against fmpy's FMI 2.0 run."""
-    from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure, SimulationListener
+    with fmus.ecos_scratch():
+        from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure, SimulationListener
 
-    EcosLib.set_log_level("warn")
-    structure = EcosSimulationStructure()
-    structure.add_model("car", path)
-    simulation = EcosSimulation(structure=structure, step_size=STEP)
-    outputs, _ = reference(model)
-    rows = []
+        EcosLib.set_log_level("warn")
+        structure = EcosSimulationStructure()
+        structure.add_model("car", path)
+        simulation = EcosSimulation(structure=structure, step_size=STEP)
+        outputs, _ = reference(model)
+        rows = []
 
-    def record():
-        rows.append([simulation.get_time()] + [simulation.get_real(f"car::{n}") for n in outputs])
+        def record():
+            rows.append([simulation.get_time()] + [simulation.get_real(f"car::{n}") for n in outputs])
 
-    class Recorder(SimulationListener):
-        def post(self, info):
-            record()
+        class Recorder(SimulationListener):
+            def post(self, info):
+                record()
 
-    simulation.add_listener("recorder", Recorder())
-    for name, value in road(model).items():
-        simulation.set_real(f"car::{name}", value)  # applied in initialization mode
-    simulation.init(0.0)
-    record()  # the listener is not called after init
-    # ecospy 0.7.2's step_until(T) and step_for(T) stop one step short of T: count steps.
-    simulation.step(STEPS)
-    simulation.terminate()
-    simulation.free()
-    structure.free()
+        simulation.add_listener("recorder", Recorder())
+        for name, value in road(model).items():
+            simulation.set_real(f"car::{name}", value)  # applied in initialization mode
+        simulation.init(0.0)
+        record()  # the listener is not called after init
+        # ecospy 0.7.2's step_until(T) and step_for(T) stop one step short of T: count steps.
+        simulation.step(STEPS)
+        simulation.terminate()
+        simulation.free()
+        structure.free()
     rows = np.array(rows)
     # ecos accumulates time by addition; the grid is k * STEP.
     time = np.round(rows[:, 0] / STEP) * STEP

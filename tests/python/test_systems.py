@@ -125,27 +125,28 @@ def libcosim(path, outputs, component="car"):
 
 
 def ecos(path, outputs, component="car"):
-    from ecospy import EcosLib, EcosSimulation, SimulationListener
+    with fmus.ecos_scratch():
+        from ecospy import EcosLib, EcosSimulation, SimulationListener
 
-    EcosLib.set_log_level("warn")
-    simulation = EcosSimulation(ssp_path=str(path), step_size=STEP)
-    rows = []
+        EcosLib.set_log_level("warn")
+        simulation = EcosSimulation(ssp_path=str(path), step_size=STEP)
+        rows = []
 
-    def record():
-        rows.append([simulation.get_real(f"{component}::{n}") for n in outputs])
+        def record():
+            rows.append([simulation.get_real(f"{component}::{n}") for n in outputs])
 
-    class Recorder(SimulationListener):
-        def post(self, info):
-            record()
+        class Recorder(SimulationListener):
+            def post(self, info):
+                record()
 
-    simulation.add_listener("recorder", Recorder())
-    # ecos applies parameter sets by name: the one both components' SSV files hold.
-    simulation.init(0.0, "default")
-    record()  # as in test_importers: the listener is not called after init
-    simulation.step(STEPS)
-    simulation.terminate()
-    simulation.free()
-    return np.array(rows)
+        simulation.add_listener("recorder", Recorder())
+        # ecos applies parameter sets by name: the one both components' SSV files hold.
+        simulation.init(0.0, "default")
+        record()  # as in test_importers: the listener is not called after init
+        simulation.step(STEPS)
+        simulation.terminate()
+        simulation.free()
+        return np.array(rows)
 
 
 def fmpy_ssp(path, outputs, element="car"):
