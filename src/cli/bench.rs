@@ -103,7 +103,22 @@ struct Stepping<'a> {
     functions: &'a Functions,
     inputs: Vec<fmi2ValueReference>,
     outputs: Vec<fmi2ValueReference>,
+    y: Vec<f64>,
     steps: usize,
+}
+
+/// One cycle of a recursion on input `u`, and the outputs it left.
+trait Recursion {
+    fn cycle(&mut self, u: &[f64]);
+    fn outputs(&self) -> &[f64];
+}
+
+/// A timed work: one cycle of `r` per iteration, on the road table's values in turn.
+fn timed<'a, R: Recursion>(r: &'a mut R, table: &'a [Vec<f64>]) -> impl FnMut(usize) + 'a {
+    move |k| {
+        r.cycle(&table[k % table.len()]);
+        black_box(r.outputs());
+    }
 }
 
 impl<'a> Stepping<'a> {
@@ -113,21 +128,28 @@ impl<'a> Stepping<'a> {
         instance.enter_initialization_mode()?;
         instance.exit_initialization_mode()?;
         let inputs = model.inputs.iter().map(|i| fmu.value_reference(&i.name)).collect::<Result<_>>()?;
-        let outputs = model.outputs.iter().map(|o| fmu.value_reference(&o.name)).collect::<Result<_>>()?;
-        Ok(Stepping { instance, functions: fmu.functions(), inputs, outputs, steps: 0 })
+        let outputs: Vec<_> = model.outputs.iter().map(|o| fmu.value_reference(&o.name)).collect::<Result<_>>()?;
+        let y = vec![0.0; outputs.len()];
+        Ok(Stepping { instance, functions: fmu.functions(), inputs, outputs, y, steps: 0 })
     }
+}
 
+impl Recursion for Stepping<'_> {
     /// The master's cycle: set every input, step, get every output.
     #[inline(always)]
-    fn cycle(&mut self, u: &[f64], y: &mut [f64]) {
+    fn cycle(&mut self, u: &[f64]) {
         let (f, c) = (self.functions, self.instance.component());
         // SAFETY: the arrays are as long as the counts passed with them, and `c` is live.
         unsafe {
             check((f.set_real)(c, self.inputs.as_ptr(), self.inputs.len(), u.as_ptr()), "fmi2SetReal");
             check((f.do_step)(c, self.steps as f64 * STEP, STEP, 1), "fmi2DoStep");
-            check((f.get_real)(c, self.outputs.as_ptr(), self.outputs.len(), y.as_mut_ptr()), "fmi2GetReal");
+            check((f.get_real)(c, self.outputs.as_ptr(), self.outputs.len(), self.y.as_mut_ptr()), "fmi2GetReal");
         }
         self.steps += 1;
+    }
+
+    fn outputs(&self) -> &[f64] {
+        &self.y
     }
 }
 
@@ -153,6 +175,8 @@ struct Floor<
     transition: [[[f64; T]; K]; R],
     output: [[[f64; O]; K]; Q],
     xu: [f64; K],
+    /// The outputs, in panels.
+    y: [[f64; O]; Q],
 }
 
 /// `m` in panels of `H` rows, zero-padded.
@@ -182,16 +206,24 @@ impl<const N: usize, const M: usize, const K: usize, const T: usize, const R: us
     Floor<N, M, K, T, R, O, Q, FROM_ZERO>
 {
     fn new(transition: &DMatrix<f64>, output: &DMatrix<f64>) -> Self {
-        Floor { transition: panels(transition), output: panels(output), xu: [0.0; K] }
+        Floor { transition: panels(transition), output: panels(output), xu: [0.0; K], y: [[0.0; O]; Q] }
     }
+}
 
-    /// One cycle; `y` holds the outputs in panels.
+impl<const N: usize, const M: usize, const K: usize, const T: usize, const R: usize, const O: usize, const Q: usize, const FROM_ZERO: bool>
+    Recursion for Floor<N, M, K, T, R, O, Q, FROM_ZERO>
+{
     #[inline(always)]
-    fn cycle(&mut self, u: &[f64], y: &mut [[f64; O]; Q]) {
+    fn cycle(&mut self, u: &[f64]) {
         self.xu[N..].copy_from_slice(&u[..M]);
         let next = apply::<T, K, R, FROM_ZERO>(&self.transition, &self.xu);
         self.xu[..N].copy_from_slice(&next.as_flattened()[..N]);
-        *y = apply::<O, K, Q, FROM_ZERO>(&self.output, &self.xu);
+        self.y = apply::<O, K, Q, FROM_ZERO>(&self.output, &self.xu);
+    }
+
+    /// The outputs in order (and the panels' zero padding after them).
+    fn outputs(&self) -> &[f64] {
+        self.y.as_flattened()
     }
 }
 
@@ -200,7 +232,7 @@ fn beside(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
     DMatrix::from_fn(a.nrows(), a.ncols() + b.ncols(), |i, j| if j < a.ncols() { a[(i, j)] } else { b[(i, j - a.ncols())] })
 }
 
-/// Per-cycle times of the FMU, of its floor (the faster layout in each run) and of one bare
+/// Per-cycle times of the FMU, of its floor (the fastest form in each run) and of one bare
 /// call into the library, measured in turn, and the largest difference between the FMU's and
 /// the floor's outputs over the first steps relative to the largest output.
 struct Cycle {
@@ -228,18 +260,13 @@ fn cycle_against_floor<const N: usize, const M: usize, const K: usize, const P: 
     let table = road_table(M);
     // From rest on the same inputs: the floors must reproduce the FMU's outputs.
     let mut check_fmu = Stepping::new(fmu, model)?;
-    let (mut y, mut y_columns, mut y_fours, mut deviation, mut largest) = (vec![0.0; P], [[0.0; P]; 1], [[0.0; 4]; Q], 0.0f64, 0.0f64);
-    let (mut y_columns_from_zero, mut y_fours_from_zero) = ([[0.0; P]; 1], [[0.0; 4]; Q]);
+    let (mut deviation, mut largest) = (0.0f64, 0.0f64);
     for u in table.iter().cycle().take(1000) {
-        check_fmu.cycle(u, &mut y);
-        columns.cycle(u, &mut y_columns);
-        fours.cycle(u, &mut y_fours);
-        columns_from_zero.cycle(u, &mut y_columns_from_zero);
-        fours_from_zero.cycle(u, &mut y_fours_from_zero);
-        let floors =
-            [y_columns.as_flattened(), y_fours.as_flattened(), y_columns_from_zero.as_flattened(), y_fours_from_zero.as_flattened()];
+        check_fmu.cycle(u);
+        let floors: [&mut dyn Recursion; 4] = [&mut columns, &mut fours, &mut columns_from_zero, &mut fours_from_zero];
         for floor in floors {
-            for (a, b) in y.iter().zip(floor) {
+            floor.cycle(u);
+            for (a, b) in check_fmu.outputs().iter().zip(floor.outputs()) {
                 deviation = deviation.max((a - b).abs());
                 largest = largest.max(a.abs());
             }
@@ -251,26 +278,11 @@ fn cycle_against_floor<const N: usize, const M: usize, const K: usize, const P: 
         repetitions,
         iterations,
         &mut [
-            &mut |k| {
-                stepping.cycle(&table[k % table.len()], &mut y);
-                black_box(&y);
-            },
-            &mut |k| {
-                columns.cycle(&table[k % table.len()], &mut y_columns);
-                black_box(&y_columns);
-            },
-            &mut |k| {
-                fours.cycle(&table[k % table.len()], &mut y_fours);
-                black_box(&y_fours);
-            },
-            &mut |k| {
-                columns_from_zero.cycle(&table[k % table.len()], &mut y_columns_from_zero);
-                black_box(&y_columns_from_zero);
-            },
-            &mut |k| {
-                fours_from_zero.cycle(&table[k % table.len()], &mut y_fours_from_zero);
-                black_box(&y_fours_from_zero);
-            },
+            &mut timed(&mut stepping, &table),
+            &mut timed(&mut columns, &table),
+            &mut timed(&mut fours, &table),
+            &mut timed(&mut columns_from_zero, &table),
+            &mut timed(&mut fours_from_zero, &table),
             // SAFETY: fmi2GetVersion takes nothing and returns a static string.
             &mut |_| {
                 black_box(unsafe { empty() });
