@@ -160,8 +160,8 @@ impl Simulator {
             return Err(Error::SingularSystem(names.join(", ")));
         }
         self.parameters = candidate;
+        // The same outputs are products for every parameter value: the cells keep their size.
         self.derived = Derived::new(state_space, &self.sources);
-        self.cells.resize(self.layout.len() + self.derived.outputs.cells(), 0.0);
         self.modes = None;
         self.steps.clear();
         Ok(())

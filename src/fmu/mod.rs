@@ -169,8 +169,8 @@ pub struct Table {
     pub slots: Vec<Slot>,
     /// The variable holding each continuous state.
     pub states: Vec<usize>,
-    /// Output and input index of each value reference ([`NONE`] where it is neither): the
-    /// variables a master reads and writes on every step, found without a `match`.
+    /// The output index of each value reference ([`NONE`] where it is no output): the
+    /// variables a master reads on every step, found without a `match`.
     pub output_of: Vec<u32>,
     /// The input of each value reference, and the least value that goes straight to the unit.
     pub input_of: Vec<Input>,
@@ -187,8 +187,7 @@ impl Table {
     pub fn new(name: String, description: String, variables: Vec<Variable>, capabilities: Capabilities, resource: String) -> Table {
         let slots: Vec<Slot> =
             variables.iter().map(|v| Slot { ty: v.ty, role: v.role, causality: v.causality, variability: v.variability }).collect();
-        let index = |pick: fn(Role) -> Option<usize>| slots.iter().map(|s| pick(s.role).map_or(NONE, |i| i as u32)).collect();
-        let output_of = index(|r| if let Role::Output(i) = r { Some(i) } else { None });
+        let output_of = slots.iter().map(|s| if let Role::Output(o) = s.role { o as u32 } else { NONE }).collect();
         let input_of = variables
             .iter()
             .map(|v| match v.role {
