@@ -35,64 +35,92 @@ pub fn panels_for(rows: usize) -> usize {
     rows.div_ceil(LANES)
 }
 
-/// One panel's share of `M v`: every kernel's arithmetic, in the same order, so that the
-/// fixed-size kernels give the generic one's results bit for bit. The sum starts from the
-/// first column's term, not from zero: `0 + t` is an addition in the dependency chain.
+/// One panel's share of `M v` in its first `W` rows (`W` = [`LANES`], or 2 where the rest is
+/// padding: one SSE2 register instead of two): every kernel's arithmetic, in the same order,
+/// so that the fixed-size kernels give the generic one's results bit for bit. The sum starts
+/// from the first column's term, not from zero: `0 + t` is an addition in the dependency chain.
 #[inline(always)]
-fn panel_product(panel: &[[f64; LANES]], v: &[f64], accumulator: &mut [f64; LANES], add: bool) {
-    let mut terms = panel.iter().zip(v).map(|(column, &vj)| column.map(|m| m * vj));
+fn panel_product<const W: usize>(panel: &[[f64; LANES]], v: &[f64], accumulator: &mut [f64; LANES], add: bool) {
+    let head = |column: &[f64; LANES]| -> [f64; W] { std::array::from_fn(|r| column[r]) };
+    let mut terms = panel.iter().zip(v).map(|(column, &vj)| head(column).map(|m| m * vj));
     let mut sum = match (add, terms.next()) {
         (true, Some(first)) => std::array::from_fn(|r| accumulator[r] + first[r]),
-        (true, None) => *accumulator,
-        (false, first) => first.unwrap_or([0.0; LANES]),
+        (true, None) => head(accumulator),
+        (false, first) => first.unwrap_or([0.0; W]),
     };
     for term in terms {
-        for r in 0..LANES {
+        for r in 0..W {
             sum[r] += term[r];
         }
     }
-    *accumulator = sum;
+    accumulator[..W].copy_from_slice(&sum);
 }
 
 fn generic_kernel(m: &Panels, v: &[f64], out: &mut [[f64; LANES]], add: bool) {
     let v = &v[..m.columns];
     // Panel by index, not by chunks_exact: that would divide to count the chunks.
     for (p, accumulator) in out.iter_mut().enumerate().take(panels_for(m.rows)) {
-        panel_product(&m.data[p * m.columns..(p + 1) * m.columns], v, accumulator, add);
+        panel_product::<LANES>(&m.data[p * m.columns..(p + 1) * m.columns], v, accumulator, add);
     }
 }
 
-/// The kernel for `P` panels of `C` columns: the loops unrolled, the lengths checked once.
-fn fixed_kernel<const P: usize, const C: usize>(m: &Panels, v: &[f64], out: &mut [[f64; LANES]], add: bool) {
+/// The kernel for `ROWS` rows in `P` panels over `C` columns: the loops unrolled, the lengths
+/// checked once, two padding rows of the last panel skipped.
+fn fixed_kernel<const P: usize, const ROWS: usize, const C: usize>(m: &Panels, v: &[f64], out: &mut [[f64; LANES]], add: bool) {
     let Some(out) = out.first_chunk_mut::<P>() else { unreachable!("a kernel is called with the outputs of its matrix's size") };
-    fixed_product::<P, C>(m, v, out, add);
+    fixed_product::<P, ROWS, C>(m, v, out, add);
 }
 
 #[inline(always)]
-fn fixed_product<const P: usize, const C: usize>(m: &Panels, v: &[f64], out: &mut [[f64; LANES]; P], add: bool) {
+fn fixed_product<const P: usize, const ROWS: usize, const C: usize>(m: &Panels, v: &[f64], out: &mut [[f64; LANES]; P], add: bool) {
     let (data, _) = m.data.as_chunks::<C>();
     let (Ok(data), Some(v)) = (<&[[[f64; LANES]; C]; P]>::try_from(data), v.first_chunk::<C>()) else {
         unreachable!("a kernel is chosen for its matrix's size and called with vectors of that size")
     };
-    for (panel, accumulator) in data.iter().zip(out) {
-        panel_product(panel, v, accumulator, add);
+    let (last, full) = out.split_last_mut().expect("a matrix has rows");
+    for (panel, accumulator) in data.iter().zip(full) {
+        panel_product::<LANES>(panel, v, accumulator, add);
+    }
+    if ROWS - LANES * (P - 1) <= 2 {
+        panel_product::<2>(&data[P - 1], v, last, add);
+    } else {
+        panel_product::<LANES>(&data[P - 1], v, last, add);
     }
 }
 
-/// The kernel for `panels` panels of `columns` columns, and whether it is a fixed-size one. The
+/// The kernel for `rows` rows of `columns` columns, and whether it is a fixed-size one. The
 /// fixed sizes are those of the shipped and example models' `[Φ | Γ]`, `[A | B]`, `S` and
 /// output rows over `z = [x, u]` (a test keeps the list complete); any other model file gets
 /// the generic kernel, with the same results.
-fn kernel(panels: usize, columns: usize) -> (Kernel, bool) {
+fn kernel(rows: usize, columns: usize) -> (Kernel, bool) {
     macro_rules! fixed {
-        ($(($p:literal, $c:literal)),*) => {
-            match (panels, columns) {
-                $(($p, $c) => (fixed_kernel::<$p, $c>, true),)*
+        ($(($p:literal, $r:literal, $c:literal)),*) => {
+            match (rows, columns) {
+                $(($r, $c) => (fixed_kernel::<$p, $r, $c>, true),)*
                 _ => (generic_kernel, false),
             }
         };
     }
-    fixed!((1, 3), (1, 5), (1, 7), (2, 3), (2, 6), (2, 7), (2, 9), (2, 14), (3, 9), (3, 19), (4, 12), (4, 26), (5, 14), (5, 19), (9, 26))
+    fixed!(
+        (1, 2, 3),
+        (1, 2, 5),
+        (1, 3, 5),
+        (1, 4, 3),
+        (1, 4, 7),
+        (2, 6, 3),
+        (2, 6, 7),
+        (2, 6, 9),
+        (2, 8, 6),
+        (2, 8, 9),
+        (2, 8, 14),
+        (3, 10, 9),
+        (3, 10, 19),
+        (4, 14, 12),
+        (4, 14, 26),
+        (5, 18, 14),
+        (5, 20, 19),
+        (9, 35, 26)
+    )
 }
 
 impl Panels {
@@ -103,7 +131,7 @@ impl Panels {
                 (0..columns).map(move |j| std::array::from_fn(|r| if LANES * p + r < rows { m[(LANES * p + r, j)] } else { 0.0 }))
             })
             .collect();
-        let (kernel, _fixed) = kernel(panels_for(rows), columns);
+        let (kernel, _fixed) = kernel(rows, columns);
         Panels {
             rows,
             columns,
@@ -122,6 +150,12 @@ impl Panels {
 
     pub fn rows(&self) -> usize {
         self.rows
+    }
+
+    /// The same matrix with the generic kernel, to check the fixed-size ones against.
+    #[cfg(test)]
+    pub(crate) fn with_generic_kernel(&self) -> Panels {
+        Panels { kernel: generic_kernel, fixed: false, ..self.clone() }
     }
 
     /// Whether the product runs a fixed-size kernel.
@@ -211,10 +245,13 @@ pub struct Discrete {
     fixed: bool,
 }
 
-/// [`Discrete::advance`]'s work, with a scratch of the state's panels.
-type Advance = fn(&Discrete, &mut [f64], Option<&[f64]>, &mut [[f64; LANES]]) -> bool;
+/// Rows to multiply by `z` once the state has advanced, and where their products go.
+pub type Then<'a> = (&'a Panels, &'a mut [[f64; LANES]]);
 
-fn generic_advance(d: &Discrete, z: &mut [f64], slopes: Option<&[f64]>, next: &mut [[f64; LANES]]) -> bool {
+/// [`Discrete::advance`]'s work, with a scratch of the state's panels.
+type Advance = fn(&Discrete, &mut [f64], Option<&[f64]>, &mut [[f64; LANES]], Option<Then>) -> bool;
+
+fn generic_advance(d: &Discrete, z: &mut [f64], slopes: Option<&[f64]>, next: &mut [[f64; LANES]], then: Option<Then>) -> bool {
     d.transition.multiply(z, next, false);
     if let Some(du) = slopes {
         d.slope.multiply(du, next, true);
@@ -223,54 +260,70 @@ fn generic_advance(d: &Discrete, z: &mut [f64], slopes: Option<&[f64]>, next: &m
     let finite = next.iter().all(|x| x.is_finite());
     if finite {
         z[..next.len()].copy_from_slice(next);
+        if let Some((rows, out)) = then {
+            rows.multiply(z, out, false);
+        }
     }
     finite
 }
 
-/// The step for `N` states in `P` panels over `C` columns of `z`: the product, the check and
-/// the copy in one function of fixed sizes, the next state in registers.
-fn fixed_advance<const P: usize, const N: usize, const C: usize>(
+/// The step for `N` states in `P` panels over `C` columns of `z`, then `R` rows in `Q` panels:
+/// the product, the check, the copy and the rows' product in one function of fixed sizes,
+/// the next state and the broadcast entries of `z` in registers throughout.
+fn fixed_advance<const P: usize, const N: usize, const C: usize, const Q: usize, const R: usize>(
     d: &Discrete,
     z: &mut [f64],
     slopes: Option<&[f64]>,
     _: &mut [[f64; LANES]],
+    then: Option<Then>,
 ) -> bool {
     let mut next = [[0.0; LANES]; P];
-    fixed_product::<P, C>(&d.transition, z, &mut next, false);
+    fixed_product::<P, N, C>(&d.transition, z, &mut next, false);
     if let Some(du) = slopes {
         d.slope.multiply(du, &mut next, true);
     }
-    let (Some(next), Some(x)) = (next.as_flattened().first_chunk::<N>(), z.first_chunk_mut::<N>()) else {
-        unreachable!("a step is chosen for its system's size")
-    };
-    if !next.iter().all(|v| v.is_finite()) {
+    let next: [f64; N] = std::array::from_fn(|i| next[i / LANES][i % LANES]);
+    let Some(x) = z.first_chunk_mut::<N>() else { unreachable!("a step is chosen for its system's size") };
+    // Finite: a comparison that NaN fails, on the registers (is_finite goes through integers).
+    if !next.iter().all(|v| v.abs() <= f64::MAX) {
         return false;
     }
-    *x = *next;
+    *x = next;
+    if let Some((rows, out)) = then {
+        let Some(out) = out.first_chunk_mut::<Q>() else { unreachable!("a step is chosen for its rows' size") };
+        fixed_product::<Q, R, C>(rows, z, out, false);
+    }
     true
 }
 
-/// The step for `states` states over `columns` columns of `z`, and whether it is a fixed-size
-/// one: for the shipped and example models' sizes (a test keeps the list complete), else the
-/// generic one, with the same results.
-fn advance(states: usize, columns: usize) -> (Advance, bool) {
+/// The step for `states` states over `columns` columns of `z`, then `rows` rows, and whether
+/// it is a fixed-size one: for the shipped and example models' sizes (a test keeps the list
+/// complete), else the generic one, with the same results.
+fn advance(states: usize, columns: usize, rows: usize) -> (Advance, bool) {
     macro_rules! fixed {
-        ($(($p:literal, $n:literal, $c:literal)),*) => {
-            match (states, columns) {
-                $(($n, $c) => (fixed_advance::<$p, $n, $c>, true),)*
+        ($(($p:literal, $n:literal, $c:literal, $q:literal, $r:literal)),*) => {
+            match (states, columns, rows) {
+                $(($n, $c, $r) => (fixed_advance::<$p, $n, $c, $q, $r>, true),)*
                 _ => (generic_advance, false),
             }
         };
     }
-    fixed!((1, 2, 5), (1, 4, 7), (2, 6, 9), (2, 8, 14), (3, 10, 19), (4, 14, 26))
+    fixed!((1, 2, 5, 1, 3), (1, 4, 7, 2, 6), (2, 6, 9, 2, 8), (2, 8, 14, 5, 18), (3, 10, 19, 5, 20), (4, 14, 26, 9, 35))
 }
 
 impl Discrete {
     /// Van Loan's augmented-matrix method, with the input and its slope as extra states over
     /// the normalized step `τ = t / h`:
     /// `exp([[A h, B h, 0], [0, 0, I], [0, 0, 0]]) = [[Φ, Γ, S / h], [0, I, I], [0, 0, I]]`.
-    /// Fails, saying why, where the exponential cannot be computed in double precision.
-    pub fn try_new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discrete> {
+    /// Fails, saying why, for a step size that is not finite and positive and where the
+    /// exponential cannot be computed in double precision.
+    /// `rows` is the number of rows the steps multiply by `z` afterwards (see
+    /// [`Discrete::advance`]), for the choice of the step's code.
+    pub fn try_new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, rows: usize) -> Result<Discrete> {
+        // Comparisons that NaN fails.
+        if !(h > 0.0 && h <= f64::MAX) {
+            return Err(Error::Step(format!("the step size {h} is not a finite positive number")));
+        }
         let n = a.nrows();
         let m = b.ncols();
         let mut augmented = DMatrix::zeros(n + 2 * m, n + 2 * m);
@@ -282,7 +335,7 @@ impl Discrete {
         }
         let e = exponential(&augmented).map_err(|why| Error::Step(format!("the matrix exponential over a step of {h:e} s {why}")))?;
         let layout = Layout { states: n, inputs: m };
-        let (advance, _fixed) = advance(n, layout.len());
+        let (advance, _fixed) = advance(n, layout.len(), rows);
         let (phi, gamma) = (e.view((0, 0), (n, n)).into_owned(), e.view((0, n), (n, m)).into_owned());
         let slope = e.view((0, n + m), (n, m)) * h;
         if !slope.iter().all(|x| x.is_finite()) {
@@ -298,9 +351,10 @@ impl Discrete {
         })
     }
 
-    /// [`Discrete::try_new`] for a step known to be representable.
+    /// [`Discrete::try_new`] for a step known to be representable, whose steps multiply no
+    /// rows afterwards.
     pub fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Discrete {
-        Discrete::try_new(a, b, h).unwrap_or_else(|why| panic!("{why}"))
+        Discrete::try_new(a, b, h, 0).unwrap_or_else(|why| panic!("{why}"))
     }
 
     /// `Φ` and `Γ` as matrices, for analysis.
@@ -308,6 +362,19 @@ impl Discrete {
         let wide = self.transition.to_matrix();
         let l = self.layout;
         (wide.columns(0, l.states).into_owned(), wide.columns(l.states, l.inputs).into_owned())
+    }
+
+    /// The same discretization with generic code throughout, to check the fixed-size code
+    /// against.
+    #[cfg(test)]
+    pub(crate) fn with_generic_code(&self) -> Discrete {
+        Discrete {
+            transition: self.transition.with_generic_kernel(),
+            slope: self.slope.with_generic_kernel(),
+            advance: generic_advance,
+            fixed: false,
+            ..self.clone()
+        }
     }
 
     /// Whether the step and both of its products run fixed-size code.
@@ -322,11 +389,13 @@ impl Discrete {
     }
 
     /// Replaces the state in `z = [x, u]` (see [`Layout`]) by `Φ x + Γ u`, plus `S u̇` when
-    /// inputs have slopes, if that is finite; returns whether it was (else `z` is unchanged).
-    /// `scratch` holds the state's panels for sizes without a fixed-size step.
+    /// inputs have slopes, if that is finite, and then writes `M z` for the rows `M` of `then`
+    /// (with the rows the discretization was made for: see [`Discrete::try_new`]); returns
+    /// whether it was finite (else nothing is written). `scratch` holds the state's panels
+    /// for sizes without a fixed-size step.
     #[inline]
-    pub fn advance(&self, z: &mut [f64], slopes: Option<&[f64]>, scratch: &mut [[f64; LANES]]) -> bool {
-        (self.advance)(self, z, slopes, scratch)
+    pub fn advance(&self, z: &mut [f64], slopes: Option<&[f64]>, scratch: &mut [[f64; LANES]], then: Option<Then>) -> bool {
+        (self.advance)(self, z, slopes, scratch, then)
     }
 }
 

@@ -24,13 +24,13 @@ pub struct In<T>(pub *const T);
 pub struct Out<T>(pub *mut T);
 
 /// Whether `n` values of `T` can be an array argument: NULL only for `n == 0`, and no more
-/// bytes than a Rust slice may span.
+/// bytes than a Rust slice may span. `Some(true)` for an array to read, `Some(false)` for none.
 #[inline(always)]
-fn check_array<T>(null: bool, n: usize, what: &str) -> Result<bool> {
+fn admissible<T>(null: bool, n: usize) -> Option<bool> {
     match (n, null) {
-        (0, _) => Ok(false),
-        (_, false) if n <= isize::MAX as usize / size_of::<T>().max(1) => Ok(true),
-        _ => Err(bad_array(null, n, what)),
+        (0, _) => Some(false),
+        (_, false) if n <= isize::MAX as usize / size_of::<T>().max(1) => Some(true),
+        _ => None,
     }
 }
 
@@ -42,10 +42,18 @@ fn bad_array(null: bool, n: usize, what: &str) -> Error {
 }
 
 impl<T> In<T> {
+    /// The array of `n` values, or why it cannot be one.
     #[inline(always)]
     pub fn slice<'a>(self, n: usize, what: &str) -> Result<&'a [T]> {
+        let null = self.0.is_null();
+        self.array(n).ok_or_else(|| bad_array(null, n, what))
+    }
+
+    /// [`In::slice`] without the reason, for a fast path that leaves refusals to the general one.
+    #[inline(always)]
+    pub fn array<'a>(self, n: usize) -> Option<&'a [T]> {
         // SAFETY: the module's contract: a non-NULL array argument holds `n` valid elements.
-        Ok(if check_array::<T>(self.0.is_null(), n, what)? { unsafe { std::slice::from_raw_parts(self.0, n) } } else { &[] })
+        Some(if admissible::<T>(self.0.is_null(), n)? { unsafe { std::slice::from_raw_parts(self.0, n) } } else { &[] })
     }
 
     pub fn get<'a>(self) -> Option<&'a T> {
@@ -55,10 +63,18 @@ impl<T> In<T> {
 }
 
 impl<T> Out<T> {
+    /// The array of `n` values to write, or why it cannot be one.
     #[inline(always)]
     pub fn slice<'a>(self, n: usize, what: &str) -> Result<&'a mut [T]> {
+        let null = self.0.is_null();
+        self.array(n).ok_or_else(|| bad_array(null, n, what))
+    }
+
+    /// [`Out::slice`] without the reason, for a fast path that leaves refusals to the general one.
+    #[inline(always)]
+    pub fn array<'a>(self, n: usize) -> Option<&'a mut [T]> {
         // SAFETY: the module's contract: a non-NULL array argument holds `n` writable elements.
-        Ok(if check_array::<T>(self.0.is_null(), n, what)? { unsafe { std::slice::from_raw_parts_mut(self.0, n) } } else { &mut [] })
+        Some(if admissible::<T>(self.0.is_null(), n)? { unsafe { std::slice::from_raw_parts_mut(self.0, n) } } else { &mut [] })
     }
 
     pub fn get<'a>(self, what: &str) -> Result<&'a mut T> {

@@ -11,8 +11,9 @@ use crate::model::Model;
 use crate::system::{Mechanics, Modes, StateSpace};
 
 /// `y = C x + D u`: an output that is a state (a mass's displacement or velocity) is read from
-/// it, the others are multiplied, all at once when one is first asked for after a change (a
-/// master reads them together), into the cells after `z` (see [`Simulator`]).
+/// it, the others are multiplied, all at once, into the cells after `z` (see [`Simulator`]):
+/// by a step that holds the inputs, with it (a master reads them next), else when one is first
+/// asked for after a change.
 #[derive(Clone, Debug)]
 struct Outputs {
     /// `[C | D]` of the outputs that are not states, over `z`.
@@ -41,6 +42,7 @@ impl Outputs {
         LANES * panels_for(self.rows.rows())
     }
 
+    /// Out of line: a step leaves the outputs fresh, so this runs after sets and restores.
     #[inline(never)]
     fn refresh(&mut self, cells: &mut [f64], layout: Layout) {
         let (z, products) = cells.split_at_mut(layout.len());
@@ -256,6 +258,12 @@ impl Simulator {
         &self.cells
     }
 
+    /// [`Simulator::outputs`] where they need no computing (as after a step), else `None`.
+    #[inline]
+    pub fn fresh_outputs(&self) -> Option<&[f64]> {
+        self.derived.outputs.fresh.then_some(self.cells.as_slice())
+    }
+
     /// Where each output is in [`Simulator::outputs`]: the same for every parameter value.
     pub fn output_sources(&self) -> &[u32] {
         &self.sources
@@ -299,17 +307,29 @@ impl Simulator {
     /// present time but for roundoff, so that the time follows the master without drifting.
     #[inline(always)]
     pub fn step_from(&mut self, start: f64, h: f64) -> Result<()> {
-        // Comparisons that NaN fails.
-        if !(h > 0.0 && h <= f64::MAX) {
-            return Err(Error::Step(format!("the step size {h} is not a finite positive number")));
-        }
-        let ss = &self.derived.state_space;
-        let discrete = self.steps.get(h, || Discrete::try_new(&ss.a, &ss.b, h))?;
-        let z = &mut self.cells[..self.layout.len()];
-        if !discrete.advance(z, self.sloped.then_some(self.du.as_slice()), &mut self.scratch) {
+        if self.sloped { self.step_sloped(start, h) } else { self.advance::<false>(start, h) }
+    }
+
+    #[inline(never)]
+    fn step_sloped(&mut self, start: f64, h: f64) -> Result<()> {
+        self.advance::<true>(start, h)
+    }
+
+    /// The step, with the inputs moving at their slopes when `SLOPED` (one branch on that on
+    /// the way, instead of one before and one after the product).
+    #[inline(always)]
+    fn advance<const SLOPED: bool>(&mut self, start: f64, h: f64) -> Result<()> {
+        // The discretization checks the step size (a cached one has been checked).
+        let (ss, outputs) = (&self.derived.state_space, &self.derived.outputs.rows);
+        let discrete = self.steps.get(h, || Discrete::try_new(&ss.a, &ss.b, h, outputs.rows()))?;
+        let (z, products) = self.cells.split_at_mut(self.layout.len());
+        // With the inputs held, the outputs at the new state come with the step (a master reads
+        // them next); inputs that move change them after it.
+        let then = (!SLOPED).then_some((outputs, products.as_chunks_mut::<LANES>().0));
+        if !discrete.advance(z, SLOPED.then_some(self.du.as_slice()), &mut self.scratch, then) {
             return Err(Error::Step(format!("the state after a step of {h} s is not finite")));
         }
-        if self.sloped {
+        if SLOPED {
             for (u, du) in z[self.layout.states..].iter_mut().zip(self.du.iter_mut()) {
                 *u += *du * h;
                 *du = 0.0;
@@ -317,6 +337,7 @@ impl Simulator {
             self.sloped = false;
         }
         self.derived.moved();
+        self.derived.outputs.fresh = !SLOPED;
         self.time = start + h;
         Ok(())
     }
@@ -372,16 +393,20 @@ mod tests {
     /// Every product and step of the shipped and example models runs fixed-size code: a size
     /// missing from the lists in `engine.rs` would fall back to the generic loops (the same
     /// results, at up to twice the cost).
-    #[test]
-    fn shipped_and_example_models_step_with_fixed_size_code() {
+    fn shipped_and_example_models() -> Vec<Model> {
         let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/models");
         let examples = std::fs::read_dir(&folder).expect("the example model files").map(|entry| {
             let path = entry.expect("an example model file").path();
             let text = std::fs::read_to_string(&path).expect("an example model file");
             crate::models::parse(&path.display().to_string(), &text).expect("a valid example model file")
         });
+        crate::models::all().into_iter().chain(examples).collect()
+    }
+
+    #[test]
+    fn shipped_and_example_models_step_with_fixed_size_code() {
         let mut missing = Vec::new();
-        for model in crate::models::all().into_iter().chain(examples) {
+        for model in shipped_and_example_models() {
             let name = model.name.clone();
             let mut sim = Simulator::new(Arc::new(model));
             sim.step(1e-3).expect("a step");
@@ -393,9 +418,55 @@ mod tests {
             let h = 1e-3;
             let discrete = sim.steps.get(h, || unreachable!("the step is cached")).expect("cached");
             if !discrete.is_fixed_size() {
-                missing.push(format!("{name} step: {} states, {} inputs", sim.layout.states, sim.layout.inputs));
+                missing.push(format!(
+                    "{name} step: {} states, {} inputs, {} output rows",
+                    sim.layout.states,
+                    sim.layout.inputs,
+                    derived.outputs.rows.rows()
+                ));
             }
         }
         assert!(missing.is_empty(), "sizes without fixed-size code: {missing:#?}");
+    }
+
+    /// The fixed-size step and products give the generic code's states and outputs bit for
+    /// bit, and the outputs a step computes with it are those computed afresh afterwards,
+    /// for every shipped and example model, with inputs held and with input slopes.
+    #[test]
+    fn fixed_size_steps_and_outputs_are_the_generic_ones_bit_for_bit() {
+        for model in shipped_and_example_models() {
+            let sim = Simulator::new(Arc::new(model));
+            let (ss, rows) = (&sim.derived.state_space, &sim.derived.outputs.rows);
+            let layout = sim.layout;
+            let fixed = Discrete::try_new(&ss.a, &ss.b, 1e-3, rows.rows()).expect("a step");
+            let generic = fixed.with_generic_code();
+            let mut scratch = vec![[0.0; LANES]; panels_for(layout.states)];
+            let mut runs = [vec![0.0; sim.cells.len()], vec![0.0; sim.cells.len()]];
+            for k in 0..200 {
+                let u: Vec<f64> = (0..layout.inputs).map(|i| 0.01 * ((3 * k + 7 * i) as f64 * 0.37).sin()).collect();
+                let du: Vec<f64> = u.iter().map(|v| 5.0 * v).collect();
+                let slopes = (k % 3 == 0).then_some(du.as_slice());
+                for (run, discrete) in runs.iter_mut().zip([&fixed, &generic]) {
+                    run[layout.states..layout.len()].copy_from_slice(&u);
+                    let (z, products) = run.split_at_mut(layout.len());
+                    let products = products.as_chunks_mut::<LANES>().0;
+                    assert!(discrete.advance(z, slopes, &mut scratch, Some((rows, products))), "{}: a finite step", sim.model.name);
+                }
+                let [a, b] = &runs;
+                assert!(
+                    a.iter().zip(b).all(|(a, b)| a.to_bits() == b.to_bits()),
+                    "{}: fixed and generic differ at step {k}",
+                    sim.model.name
+                );
+                let mut afresh = vec![[0.0; LANES]; panels_for(rows.rows())];
+                rows.with_generic_kernel().multiply(&a[..layout.len()], &mut afresh, false);
+                let with_step = &a[layout.len()..layout.len() + rows.rows()];
+                assert!(
+                    with_step.iter().zip(afresh.as_flattened()).all(|(a, b)| a.to_bits() == b.to_bits()),
+                    "{}: the outputs of step {k} differ from those computed afresh",
+                    sim.model.name
+                );
+            }
+        }
     }
 }

@@ -162,7 +162,7 @@ impl Weighting {
         let input = self.z.len() - 1;
         let slope = [(u - self.z[input]) / self.h];
         // A finite sample keeps the stable filter's state finite.
-        assert!(self.discrete.advance(&mut self.z, Some(&slope), &mut self.scratch), "the Wk filter's state stays finite");
+        assert!(self.discrete.advance(&mut self.z, Some(&slope), &mut self.scratch, None), "the Wk filter's state stays finite");
         self.z[input] = u;
         (0..input).map(|k| self.c[(0, k)] * self.z[k]).sum::<f64>() + self.d * u
     }

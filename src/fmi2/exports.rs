@@ -55,6 +55,29 @@ fn with(
     }
 }
 
+/// [`with`] for a master's per-step call: `fast` first (see [`Instance::fast`]), the general
+/// `body` out of line where it leaves the call.
+#[inline(always)]
+fn with_fast(
+    c: fmi2Component,
+    function: &str,
+    allowed: Allowed,
+    fast: impl FnOnce(&mut Instance) -> bool,
+    arguments: impl FnOnce() -> String,
+    body: impl FnOnce(&mut Instance) -> Result<fmi2Status>,
+) -> fmi2Status {
+    match instance(c).and_then(|instance| instance.fast(function, allowed, fast)) {
+        Some(status) => status,
+        None => out_of_line(move || with(c, function, allowed, arguments, body)),
+    }
+}
+
+/// Runs `f` in a function of its own, so that its code stays off the caller's path.
+#[inline(never)]
+fn out_of_line<T>(f: impl FnOnce() -> T) -> T {
+    f()
+}
+
 fn boolean(b: fmi2Boolean) -> bool {
     b != fmi2False
 }
@@ -164,10 +187,11 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-    with(
+    with_fast(
         c,
         "fmi2GetReal",
         GETTABLE,
+        |i| In(vr).array(nvr).zip(Out(value).array(nvr)).is_some_and(|(vrs, values)| i.get_outputs(vrs, values)),
         move || format!("nvr={nvr}"),
         |i| i.get_real(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?),
     )
@@ -230,7 +254,14 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    with(c, "fmi2SetReal", SETTABLE, move || format!("nvr={nvr}"), |i| i.set_real(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?))
+    with_fast(
+        c,
+        "fmi2SetReal",
+        SETTABLE,
+        |i| In(vr).array(nvr).zip(In(value).array(nvr)).is_some_and(|(vrs, values)| i.set_inputs(vrs, values)),
+        move || format!("nvr={nvr}"),
+        |i| i.set_real(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?),
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -431,7 +462,14 @@ pub unsafe extern "C" fn fmi2DoStep(
             "currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize}, noSetFMUStatePriorToCurrentPoint={noSetFMUStatePriorToCurrentPoint}"
         )
     };
-    with(c, "fmi2DoStep", STEPPING, arguments, |i| i.do_step(currentCommunicationPoint, communicationStepSize))
+    with_fast(
+        c,
+        "fmi2DoStep",
+        STEPPING,
+        |i| i.step(currentCommunicationPoint, communicationStepSize),
+        arguments,
+        |i| i.do_step(currentCommunicationPoint, communicationStepSize),
+    )
 }
 
 #[unsafe(no_mangle)]

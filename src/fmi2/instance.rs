@@ -135,6 +135,22 @@ impl Instance {
         outcome.unwrap_or_else(|panic| self.panicked(function, panic))
     }
 
+    /// The fast path of a master's per-step call: `work` runs where the call is admitted in
+    /// this state and not logged, and says whether it did all of it (changing nothing where
+    /// not). `None` leaves the call to [`Instance::call`], which does it or finds and reports
+    /// what is wrong; the fast path itself builds no error and no message.
+    #[inline(always)]
+    pub fn fast(&mut self, function: &str, allowed: Allowed, work: impl FnOnce(&mut Instance) -> bool) -> Option<fmi2Status> {
+        if self.logger.logs_calls() || !allowed.admits(self.state, self.interface) {
+            return None;
+        }
+        match catch_unwind(AssertUnwindSafe(|| work(self))) {
+            Ok(true) => Some(fmi2OK),
+            Ok(false) => None,
+            Err(panic) => Some(self.panicked(function, panic)),
+        }
+    }
+
     #[cold]
     #[inline(never)]
     fn log_call(&self, function: &str, arguments: impl FnOnce() -> String) {
@@ -205,10 +221,22 @@ impl Instance {
         Ok(fmi2OK)
     }
 
+    /// [`Instance::get_real`] of outputs only.
+    #[inline(always)]
+    pub fn get_outputs(&mut self, vrs: &[fmi2ValueReference], values: &mut [f64]) -> bool {
+        self.access.get_outputs(vrs, values)
+    }
+
     #[inline]
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], values: &mut [f64]) -> Result<fmi2Status> {
         self.access.get_reals(vrs, values)?;
         Ok(fmi2OK)
+    }
+
+    /// [`Instance::set_real`] of admissible inputs only.
+    #[inline(always)]
+    pub fn set_inputs(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> bool {
+        self.access.set_inputs(vrs, values)
     }
 
     /// Sets all values or, if one is refused, none.
@@ -261,6 +289,12 @@ impl Instance {
     }
 
     // ---- Co-Simulation ----------------------------------------------------------------
+
+    /// [`Instance::do_step`] where it succeeds.
+    #[inline(always)]
+    pub fn step(&mut self, current: f64, h: f64) -> bool {
+        self.access.try_step(current, h, self.stop_time)
+    }
 
     #[inline]
     pub fn do_step(&mut self, current: f64, h: f64) -> Result<fmi2Status> {

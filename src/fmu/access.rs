@@ -79,9 +79,14 @@ impl Access {
 
     #[inline]
     pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
-        // A master's per-step call reads outputs only, in one call to the unit; any other
-        // variable sends the whole call to the general path.
-        if self.unit.read_outputs(vrs, values) { Ok(()) } else { self.get_reals_one_by_one(vrs, values) }
+        if self.get_outputs(vrs, values) { Ok(()) } else { self.get_reals_one_by_one(vrs, values) }
+    }
+
+    /// A master's per-step call: outputs only, read in one call to the unit; `false` for any
+    /// other variable (which sends the whole call to the general path).
+    #[inline(always)]
+    pub fn get_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
+        self.unit.read_outputs(vrs, values)
     }
 
     #[inline(never)]
@@ -107,7 +112,7 @@ impl Access {
     /// A master's per-step call: inputs only (settable wherever a layer allows sets at all),
     /// each value admissible, one check each; `false`, changing nothing, for anything else.
     #[inline(always)]
-    fn set_inputs(&mut self, vrs: &[u32], values: &[f64]) -> bool {
+    pub fn set_inputs(&mut self, vrs: &[u32], values: &[f64]) -> bool {
         let input_of: &[Input] = &self.table.input_of;
         if !vrs.iter().zip(values).all(|(&vr, &v)| input_of.get(vr as usize).is_some_and(|input| input.admits(v))) {
             return false;
@@ -332,6 +337,13 @@ impl Access {
         Ok(())
     }
 
+    /// A communication step where it is admitted and succeeds: whether it was taken (else
+    /// nothing changed), without saying why not.
+    #[inline(always)]
+    pub fn try_step(&mut self, current: f64, h: f64, stop: Option<f64>) -> bool {
+        self.unit.try_step(current, h, stop)
+    }
+
     /// Checks a communication step from `current` by `h` against the instance time and the
     /// stop time.
     #[inline]
@@ -346,11 +358,13 @@ impl Access {
 /// (masters compute communication points in their own way, t0 + n h or by summing), and the
 /// step's end not past the stop time.
 #[inline(always)]
-fn step_admitted(current: f64, h: f64, time: f64, stop: Option<f64>) -> bool {
+pub(super) fn step_admitted(current: f64, h: f64, time: f64, stop: Option<f64>) -> bool {
+    // The larger of two finite magnitudes (f64::max also handles NaN, which cannot occur here).
+    let larger = |a: f64, b: f64| if a > b { a } else { b };
     h > 0.0
         && h <= f64::MAX
-        && (current - time).abs() <= 1e-9 * time.abs().max(h)
-        && stop.is_none_or(|stop| current + h <= stop + 1e-9 * stop.abs().max(h))
+        && (current - time).abs() <= 1e-9 * larger(time.abs(), h)
+        && stop.is_none_or(|stop| current + h <= stop + 1e-9 * larger(stop.abs(), h))
 }
 
 /// Off the hot path: why [`step_admitted`] refused a step.

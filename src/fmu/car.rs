@@ -178,6 +178,24 @@ impl Car {
     fn model(&self) -> &Model {
         self.sim.model()
     }
+
+    #[inline(never)]
+    fn read_computed_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
+        read(self.sim.outputs(), &self.cell_of, vrs, values)
+    }
+}
+
+/// Reads the outputs with value references `vrs` from the simulator's `cells` through
+/// `cell_of`; `false` when one of them is no output (a cell past the end, [`NONE`]).
+#[inline(always)]
+fn read(cells: &[f64], cell_of: &[u32], vrs: &[u32], values: &mut [f64]) -> bool {
+    vrs.iter().zip(values).all(|(&vr, value)| match cell_of.get(vr as usize).and_then(|&cell| cells.get(cell as usize)) {
+        Some(&y) => {
+            *value = y;
+            true
+        }
+        None => false,
+    })
 }
 
 impl Unit for Car {
@@ -235,15 +253,11 @@ impl Unit for Car {
     }
 
     fn read_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
-        let (cells, cell_of) = (self.sim.outputs(), &self.cell_of);
-        // A cell past the end (NONE) is no output.
-        vrs.iter().zip(values).all(|(&vr, value)| match cell_of.get(vr as usize).and_then(|&cell| cells.get(cell as usize)) {
-            Some(&y) => {
-                *value = y;
-                true
-            }
-            None => false,
-        })
+        // Computing them is a call, kept off the path after a step, which leaves them fresh.
+        match self.sim.fresh_outputs() {
+            Some(cells) => read(cells, &self.cell_of, vrs, values),
+            None => self.read_computed_outputs(vrs, values),
+        }
     }
 
     #[inline]
@@ -263,6 +277,7 @@ impl Unit for Car {
         self.sim.set_time(time);
     }
 
+    #[inline(always)]
     fn step(&mut self, start: f64, h: f64) -> Result<()> {
         self.sim.step_from(start, h)
     }

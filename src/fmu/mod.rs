@@ -305,6 +305,12 @@ pub trait Unit: Send {
     /// Advances from `start` (the master's communication point) by `h`; on error nothing
     /// changes.
     fn step(&mut self, start: f64, h: f64) -> Result<()>;
+    /// A master's communication step from `current` by `h` where it is admitted (see
+    /// [`access::step_admitted`]) and succeeds: whether it was taken (else nothing changed).
+    /// One call into the unit, which reads its time inside.
+    fn try_step(&mut self, current: f64, h: f64, stop: Option<f64>) -> bool {
+        access::step_admitted(current, h, self.time(), stop) && self.step(current, h).is_ok()
+    }
     /// First derivatives of inputs over the coming step (all finite): `(input, slope)`.
     fn set_input_slopes(&mut self, slopes: &[(usize, f64)]);
     /// The `order`-th time derivative of output `o` now.
