@@ -321,7 +321,7 @@ impl Simulator {
     fn advance<const SLOPED: bool>(&mut self, start: f64, h: f64) -> Result<()> {
         // The discretization checks the step size (a cached one has been checked).
         let (ss, outputs) = (&self.derived.state_space, &self.derived.outputs.rows);
-        let discrete = self.steps.get(h, || Discrete::try_new(&ss.a, &ss.b, h, outputs.rows()))?;
+        let discrete = self.steps.get(h, move || Discrete::try_new(&ss.a, &ss.b, h, outputs.rows()))?;
         let (z, products) = self.cells.split_at_mut(self.layout.len());
         // With the inputs held, the outputs at the new state come with the step (a master reads
         // them next); inputs that move change them after it.
