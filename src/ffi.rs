@@ -78,8 +78,13 @@ impl<T> Out<T> {
     }
 
     pub fn get<'a>(self, what: &str) -> Result<&'a mut T> {
+        self.value().ok_or_else(|| Error::Invalid(format!("{what} is NULL")))
+    }
+
+    /// [`Out::get`] without the reason, for a fast path that leaves refusals to the general one.
+    pub fn value<'a>(self) -> Option<&'a mut T> {
         // SAFETY: the module's contract: a non-NULL pointer argument is valid and writable.
-        unsafe { self.0.as_mut() }.ok_or_else(|| Error::Invalid(format!("{what} is NULL")))
+        unsafe { self.0.as_mut() }
     }
 }
 
@@ -92,6 +97,13 @@ pub fn text<'a>(s: *const c_char) -> Option<Cow<'a, str>> {
 /// C string arguments (an array of `n` of them, each possibly NULL), as the layers pass them on.
 pub fn texts<'a>(strings: *const *const c_char, n: usize, what: &str) -> Result<Vec<Option<Cow<'a, str>>>> {
     Ok(In(strings).slice(n, what)?.iter().map(|&s| text(s)).collect())
+}
+
+/// Runs `f` in a function of its own, so that its code (an FMI call's general path) stays off
+/// the caller's.
+#[inline(never)]
+pub fn out_of_line<T>(f: impl FnOnce() -> T) -> T {
+    f()
 }
 
 /// What a caught panic said, for the log.

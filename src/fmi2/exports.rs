@@ -29,7 +29,7 @@ use super::{
     fmi2ValueReference,
 };
 use crate::error::{Error, Result};
-use crate::ffi::{In, Out, text, texts};
+use crate::ffi::{In, Out, out_of_line, text, texts};
 use crate::fmu::logger::Category;
 
 /// The instance behind a component; `None` for NULL.
@@ -70,12 +70,6 @@ fn with_fast(
         Some(status) => status,
         None => out_of_line(move || with(c, function, allowed, arguments, body)),
     }
-}
-
-/// Runs `f` in a function of its own, so that its code stays off the caller's path.
-#[inline(never)]
-fn out_of_line<T>(f: impl FnOnce() -> T) -> T {
-    f()
 }
 
 fn boolean(b: fmi2Boolean) -> bool {

@@ -32,7 +32,7 @@ use super::sequence::{
 };
 use super::*;
 use crate::error::Result;
-use crate::ffi::{In, Out, text, texts};
+use crate::ffi::{In, Out, out_of_line, text, texts};
 
 /// The instance behind a handle; `None` for NULL.
 fn instance_of<'a>(c: fmi3Instance) -> Option<&'a mut Instance> {
@@ -55,6 +55,22 @@ fn with(
     match instance_of(c) {
         Some(instance) => instance.call(function, allowed, arguments, body).map_or_else(|status| status, |()| fmi3OK),
         None => fmi3Error,
+    }
+}
+
+/// A master's per-step call: `fast` first (see [`Instance::fast`]), `general` out of line
+/// where it leaves the call.
+#[inline(always)]
+fn with_fast(
+    c: fmi3Instance,
+    function: &str,
+    allowed: Allowed,
+    fast: impl FnOnce(&mut Instance) -> bool,
+    general: impl FnOnce() -> fmi3Status,
+) -> fmi3Status {
+    match instance_of(c).and_then(|instance| instance.fast(function, allowed, fast)) {
+        Some(status) => status,
+        None => out_of_line(general),
     }
 }
 
@@ -263,8 +279,17 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    scalars(instance, "fmi3GetFloat64", GETTABLE, nValueReferences, nValues, |i| {
-        i.get_float64(In(valueReferences).slice(nValueReferences, "valueReferences")?, Out(values).slice(nValues, "values")?)
+    let fast = move |i: &mut Instance| {
+        nValues == nValueReferences
+            && In(valueReferences)
+                .array(nValueReferences)
+                .zip(Out(values).array(nValues))
+                .is_some_and(|(vrs, values)| i.get_outputs(vrs, values))
+    };
+    with_fast(instance, "fmi3GetFloat64", GETTABLE, fast, move || {
+        scalars(instance, "fmi3GetFloat64", GETTABLE, nValueReferences, nValues, |i| {
+            i.get_float64(In(valueReferences).slice(nValueReferences, "valueReferences")?, Out(values).slice(nValues, "values")?)
+        })
     })
 }
 
@@ -276,8 +301,17 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    scalars(instance, "fmi3SetFloat64", SETTABLE, nValueReferences, nValues, |i| {
-        i.set_float64(In(valueReferences).slice(nValueReferences, "valueReferences")?, In(values).slice(nValues, "values")?)
+    let fast = move |i: &mut Instance| {
+        nValues == nValueReferences
+            && In(valueReferences)
+                .array(nValueReferences)
+                .zip(In(values).array(nValues))
+                .is_some_and(|(vrs, values)| i.set_inputs(vrs, values))
+    };
+    with_fast(instance, "fmi3SetFloat64", SETTABLE, fast, move || {
+        scalars(instance, "fmi3SetFloat64", SETTABLE, nValueReferences, nValues, |i| {
+            i.set_float64(In(valueReferences).slice(nValueReferences, "valueReferences")?, In(values).slice(nValues, "values")?)
+        })
     })
 }
 
@@ -863,6 +897,37 @@ pub unsafe extern "C" fn fmi3DoStep(
     eventHandlingNeeded: *mut fmi3Boolean,
     terminateSimulation: *mut fmi3Boolean,
     earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> fmi3Status {
+    // Every result pointer before the step, which may then not be undone.
+    let fast = move |i: &mut Instance| {
+        let results =
+            (Out(eventHandlingNeeded).value(), Out(terminateSimulation).value(), Out(earlyReturn).value(), Out(lastSuccessfulTime).value());
+        let (Some(event), Some(terminate), Some(early), Some(last)) = results else { return false };
+        let Some(time) = i.step(currentCommunicationPoint, communicationStepSize) else { return false };
+        (*event, *terminate, *early, *last) = (false, false, false, time);
+        true
+    };
+    with_fast(instance, "fmi3DoStep", STEPPING, fast, move || {
+        do_step(
+            instance,
+            currentCommunicationPoint,
+            communicationStepSize,
+            noSetFMUStatePriorToCurrentPoint,
+            [eventHandlingNeeded, terminateSimulation, earlyReturn],
+            lastSuccessfulTime,
+        )
+    })
+}
+
+/// `fmi3DoStep`'s general path: the step, with an intermediate update where the importer asked
+/// for one, or why it cannot be taken.
+fn do_step(
+    instance: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    [eventHandlingNeeded, terminateSimulation, earlyReturn]: [*mut fmi3Boolean; 3],
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
     let arguments = move || {

@@ -162,6 +162,41 @@ impl Instance {
         self.run(function, allowed, body)
     }
 
+    /// The fast path of a master's per-step call, as the FMI 2.0 layer's: `work` runs where
+    /// the call is admitted in this state and not logged, and says whether it did all of it
+    /// (changing nothing where not). `None` leaves the call to [`Instance::call`], which does
+    /// it or finds and reports what is wrong; the fast path builds no error and no message.
+    #[inline(always)]
+    pub fn fast(&mut self, function: &str, allowed: Allowed, work: impl FnOnce(&mut Instance) -> bool) -> Option<fmi3Status> {
+        if self.logger.logs_calls() || !allowed.admits(self.state, self.interface) {
+            return None;
+        }
+        match catch_unwind(AssertUnwindSafe(|| work(self))) {
+            Ok(true) => Some(fmi3OK),
+            Ok(false) => None,
+            Err(panic) => Some(self.panicked(function, panic)),
+        }
+    }
+
+    /// [`Instance::get_float64`] of outputs only.
+    #[inline(always)]
+    pub fn get_outputs(&mut self, vrs: &[fmi3ValueReference], values: &mut [f64]) -> bool {
+        self.access.get_outputs(vrs, values)
+    }
+
+    /// [`Instance::set_float64`] of admissible inputs only, outside an intermediate update.
+    #[inline(always)]
+    pub fn set_inputs(&mut self, vrs: &[fmi3ValueReference], values: &[f64]) -> bool {
+        self.state != State::IntermediateUpdateMode && self.access.set_inputs(vrs, values)
+    }
+
+    /// [`Instance::begin_step`] where no intermediate update is asked for and the step
+    /// succeeds; then the instance time, for `lastSuccessfulTime`.
+    #[inline(always)]
+    pub fn step(&mut self, current: f64, h: f64) -> Option<f64> {
+        (self.intermediate.is_none() && self.access.try_step(current, h, self.stop_time)).then(|| self.access.unit.time())
+    }
+
     /// Checks the calling sequence and runs `body`; its error becomes a logged `fmi3Error` and
     /// the Terminated state (FMI 3.0 §2.3), a panic `fmi3Fatal`. Inlined with everything but
     /// the value or a plain status out of line and cold, as the FMI 2.0 layer's.
