@@ -70,7 +70,12 @@ impl Derived {
 
     /// The state or the inputs changed.
     fn moved(&mut self) {
-        self.outputs.fresh = false;
+        self.stepped(false);
+    }
+
+    /// The state advanced, with the outputs computed at the new state where `outputs_computed`.
+    fn stepped(&mut self, outputs_computed: bool) {
+        self.outputs.fresh = outputs_computed;
         self.rates.invalidate();
     }
 }
@@ -336,8 +341,7 @@ impl Simulator {
             }
             self.sloped = false;
         }
-        self.derived.moved();
-        self.derived.outputs.fresh = !SLOPED;
+        self.derived.stepped(!SLOPED);
         self.time = start + h;
         Ok(())
     }
@@ -390,9 +394,6 @@ fn finite(value: f64, what: impl FnOnce() -> String) -> Result<()> {
 mod tests {
     use super::*;
 
-    /// Every product and step of the shipped and example models runs fixed-size code: a size
-    /// missing from the lists in `engine.rs` would fall back to the generic loops (the same
-    /// results, at up to twice the cost).
     fn shipped_and_example_models() -> Vec<Model> {
         let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/models");
         let examples = std::fs::read_dir(&folder).expect("the example model files").map(|entry| {
@@ -403,6 +404,9 @@ mod tests {
         crate::models::all().into_iter().chain(examples).collect()
     }
 
+    /// Every product and step of the shipped and example models runs fixed-size code: a size
+    /// missing from the lists in `engine.rs` would fall back to the generic loops (the same
+    /// results, at up to twice the cost).
     #[test]
     fn shipped_and_example_models_step_with_fixed_size_code() {
         let mut missing = Vec::new();
