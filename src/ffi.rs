@@ -23,15 +23,10 @@ pub struct In<T>(pub *const T);
 #[derive(Clone, Copy)]
 pub struct Out<T>(pub *mut T);
 
-/// Whether `n` values of `T` can be an array argument: NULL only for `n == 0`, and no more
-/// bytes than a Rust slice may span. `Some(true)` for an array to read, `Some(false)` for none.
+/// Whether `n` values of `T` are no more bytes than a Rust slice may span.
 #[inline(always)]
-fn admissible<T>(null: bool, n: usize) -> Option<bool> {
-    match (n, null) {
-        (0, _) => Some(false),
-        (_, false) if n <= isize::MAX as usize / size_of::<T>().max(1) => Some(true),
-        _ => None,
-    }
+fn spannable<T>(n: usize) -> bool {
+    n <= isize::MAX as usize / size_of::<T>().max(1)
 }
 
 /// Off the hot path: the message of a refused array argument.
@@ -42,18 +37,20 @@ fn bad_array(null: bool, n: usize, what: &str) -> Error {
 }
 
 impl<T> In<T> {
-    /// The array of `n` values, or why it cannot be one.
+    /// The array of `n` values (none for `n == 0`, whatever the pointer), or why it cannot be
+    /// one.
     #[inline(always)]
     pub fn slice<'a>(self, n: usize, what: &str) -> Result<&'a [T]> {
         let null = self.0.is_null();
-        self.array(n).ok_or_else(|| bad_array(null, n, what))
+        if n == 0 { Ok(&[]) } else { self.array(n).ok_or_else(|| bad_array(null, n, what)) }
     }
 
-    /// [`In::slice`] without the reason, for a fast path that leaves refusals to the general one.
+    /// [`In::slice`] without the reason, for a fast path that leaves refusals to the general
+    /// one, NULL included (whatever `n`).
     #[inline(always)]
     pub fn array<'a>(self, n: usize) -> Option<&'a [T]> {
         // SAFETY: the module's contract: a non-NULL array argument holds `n` valid elements.
-        Some(if admissible::<T>(self.0.is_null(), n)? { unsafe { std::slice::from_raw_parts(self.0, n) } } else { &[] })
+        (!self.0.is_null() && spannable::<T>(n)).then(|| unsafe { std::slice::from_raw_parts(self.0, n) })
     }
 
     pub fn get<'a>(self) -> Option<&'a T> {
@@ -63,18 +60,20 @@ impl<T> In<T> {
 }
 
 impl<T> Out<T> {
-    /// The array of `n` values to write, or why it cannot be one.
+    /// The array of `n` values to write (none for `n == 0`, whatever the pointer), or why it
+    /// cannot be one.
     #[inline(always)]
     pub fn slice<'a>(self, n: usize, what: &str) -> Result<&'a mut [T]> {
         let null = self.0.is_null();
-        self.array(n).ok_or_else(|| bad_array(null, n, what))
+        if n == 0 { Ok(&mut []) } else { self.array(n).ok_or_else(|| bad_array(null, n, what)) }
     }
 
-    /// [`Out::slice`] without the reason, for a fast path that leaves refusals to the general one.
+    /// [`Out::slice`] without the reason, for a fast path that leaves refusals to the general
+    /// one, NULL included (whatever `n`).
     #[inline(always)]
     pub fn array<'a>(self, n: usize) -> Option<&'a mut [T]> {
         // SAFETY: the module's contract: a non-NULL array argument holds `n` writable elements.
-        Some(if admissible::<T>(self.0.is_null(), n)? { unsafe { std::slice::from_raw_parts_mut(self.0, n) } } else { &mut [] })
+        (!self.0.is_null() && spannable::<T>(n)).then(|| unsafe { std::slice::from_raw_parts_mut(self.0, n) })
     }
 
     pub fn get<'a>(self, what: &str) -> Result<&'a mut T> {
@@ -97,13 +96,6 @@ pub fn text<'a>(s: *const c_char) -> Option<Cow<'a, str>> {
 /// C string arguments (an array of `n` of them, each possibly NULL), as the layers pass them on.
 pub fn texts<'a>(strings: *const *const c_char, n: usize, what: &str) -> Result<Vec<Option<Cow<'a, str>>>> {
     Ok(In(strings).slice(n, what)?.iter().map(|&s| text(s)).collect())
-}
-
-/// Runs `f` in a function of its own, so that its code (an FMI call's general path) stays off
-/// the caller's.
-#[inline(never)]
-pub fn out_of_line<T>(f: impl FnOnce() -> T) -> T {
-    f()
 }
 
 /// What a caught panic said, for the log.

@@ -216,10 +216,12 @@ impl Simulator {
     }
 
     /// The inputs to write, unchecked: for a caller that has checked the values are finite.
+    /// Taken with `get` (the layout always fits the cells): a master's per-step set then has
+    /// no panic to unwind.
     #[inline]
     pub fn inputs_mut(&mut self) -> &mut [f64] {
         self.derived.moved();
-        &mut self.cells[self.layout.states..self.layout.len()]
+        self.cells.get_mut(self.layout.states..self.layout.len()).unwrap_or_default()
     }
 
     pub fn input_slope(&self, i: usize) -> f64 {

@@ -29,7 +29,7 @@ use super::{
     fmi2ValueReference,
 };
 use crate::error::{Error, Result};
-use crate::ffi::{In, Out, out_of_line, text, texts};
+use crate::ffi::{In, Out, text, texts};
 use crate::fmu::logger::Category;
 
 /// The instance behind a component; `None` for NULL.
@@ -55,20 +55,22 @@ fn with(
     }
 }
 
-/// [`with`] for a master's per-step call: `fast` first (see [`Instance::fast`]), the general
-/// `body` out of line where it leaves the call.
+/// A master's per-step call: `fast` first (see [`Instance::fast`]), `general` where it leaves
+/// the call. The general path is a function of its own, out of line, with the export's
+/// arguments; `extern "C"`, so that it cannot unwind (it catches its body's panics, and
+/// anything else aborts there as it would out of the export): the fast path then ends in a
+/// jump to it and keeps a small frame.
 #[inline(always)]
 fn with_fast(
     c: fmi2Component,
     function: &str,
     allowed: Allowed,
     fast: impl FnOnce(&mut Instance) -> bool,
-    arguments: impl FnOnce() -> String,
-    body: impl FnOnce(&mut Instance) -> Result<fmi2Status>,
+    general: impl FnOnce() -> fmi2Status,
 ) -> fmi2Status {
     match instance(c).and_then(|instance| instance.fast(function, allowed, fast)) {
         Some(status) => status,
-        None => out_of_line(move || with(c, function, allowed, arguments, body)),
+        None => general(),
     }
 }
 
@@ -181,11 +183,16 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-    with_fast(
+    let fast = |i: &mut Instance| In(vr).array(nvr).zip(Out(value).array(nvr)).is_some_and(|(vrs, values)| i.get_outputs(vrs, values));
+    with_fast(c, "fmi2GetReal", GETTABLE, fast, || get_real(c, vr, nvr, value))
+}
+
+#[inline(never)]
+extern "C" fn get_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    with(
         c,
         "fmi2GetReal",
         GETTABLE,
-        |i| In(vr).array(nvr).zip(Out(value).array(nvr)).is_some_and(|(vrs, values)| i.get_outputs(vrs, values)),
         move || format!("nvr={nvr}"),
         |i| i.get_real(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?),
     )
@@ -248,14 +255,13 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    with_fast(
-        c,
-        "fmi2SetReal",
-        SETTABLE,
-        |i| In(vr).array(nvr).zip(In(value).array(nvr)).is_some_and(|(vrs, values)| i.set_inputs(vrs, values)),
-        move || format!("nvr={nvr}"),
-        |i| i.set_real(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?),
-    )
+    let fast = |i: &mut Instance| In(vr).array(nvr).zip(In(value).array(nvr)).is_some_and(|(vrs, values)| i.set_inputs(vrs, values));
+    with_fast(c, "fmi2SetReal", SETTABLE, fast, || set_real(c, vr, nvr, value))
+}
+
+#[inline(never)]
+extern "C" fn set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    with(c, "fmi2SetReal", SETTABLE, move || format!("nvr={nvr}"), |i| i.set_real(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?))
 }
 
 #[unsafe(no_mangle)]
@@ -451,19 +457,25 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
+    let fast = |i: &mut Instance| i.step(currentCommunicationPoint, communicationStepSize);
+    with_fast(c, "fmi2DoStep", STEPPING, fast, || {
+        do_step(c, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint)
+    })
+}
+
+#[inline(never)]
+extern "C" fn do_step(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
     let arguments = move || {
         format!(
             "currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize}, noSetFMUStatePriorToCurrentPoint={noSetFMUStatePriorToCurrentPoint}"
         )
     };
-    with_fast(
-        c,
-        "fmi2DoStep",
-        STEPPING,
-        |i| i.step(currentCommunicationPoint, communicationStepSize),
-        arguments,
-        |i| i.do_step(currentCommunicationPoint, communicationStepSize),
-    )
+    with(c, "fmi2DoStep", STEPPING, arguments, |i| i.do_step(currentCommunicationPoint, communicationStepSize))
 }
 
 #[unsafe(no_mangle)]

@@ -342,7 +342,7 @@ impl Instance {
     // ---- FMU state --------------------------------------------------------------------
 
     fn save(&self) -> Saved<State> {
-        Saved { interface: self.interface, state: self.state, stop_time: self.stop_time, unit: self.access.unit.boxed_clone() }
+        Saved { interface: self.interface, state: self.state, stop_time: self.stop_time, unit: self.access.unit.clone() }
     }
 
     /// `fmi2GetFMUstate`: a new state, or the given one overwritten.
@@ -355,7 +355,7 @@ impl Instance {
     pub fn set_state(&mut self, handle: *mut std::ffi::c_void) -> Result<fmi2Status> {
         // A state this instance made fits it: same unit, same interface.
         let saved = self.saved.get(handle)?;
-        self.access.unit = saved.unit.boxed_clone();
+        self.access.unit = saved.unit.clone();
         self.state = saved.state;
         self.stop_time = saved.stop_time;
         Ok(fmi2OK)
@@ -371,7 +371,7 @@ impl Instance {
     }
 
     pub fn deserialize_state(&mut self, bytes: &[u8], slot: &mut *mut std::ffi::c_void) -> Result<fmi2Status> {
-        let saved = Saved::deserialize(bytes, &*self.access.unit, self.interface)?;
+        let saved = Saved::deserialize(bytes, &self.access.unit, self.interface)?;
         self.saved.store(saved, slot)?;
         Ok(fmi2OK)
     }

@@ -32,7 +32,7 @@ use super::sequence::{
 };
 use super::*;
 use crate::error::Result;
-use crate::ffi::{In, Out, out_of_line, text, texts};
+use crate::ffi::{In, Out, text, texts};
 
 /// The instance behind a handle; `None` for NULL.
 fn instance_of<'a>(c: fmi3Instance) -> Option<&'a mut Instance> {
@@ -58,8 +58,11 @@ fn with(
     }
 }
 
-/// A master's per-step call: `fast` first (see [`Instance::fast`]), `general` out of line
-/// where it leaves the call.
+/// A master's per-step call: `fast` first (see [`Instance::fast`]), `general` where it leaves
+/// the call. The general path is a function of its own, out of line, with the export's
+/// arguments; `extern "C"`, so that it cannot unwind (it catches its body's panics, and
+/// anything else aborts there as it would out of the export): the fast path then ends in a
+/// jump to it and keeps a small frame.
 #[inline(always)]
 fn with_fast(
     c: fmi3Instance,
@@ -70,7 +73,7 @@ fn with_fast(
 ) -> fmi3Status {
     match instance_of(c).and_then(|instance| instance.fast(function, allowed, fast)) {
         Some(status) => status,
-        None => out_of_line(general),
+        None => general(),
     }
 }
 
@@ -286,10 +289,19 @@ pub unsafe extern "C" fn fmi3GetFloat64(
                 .zip(Out(values).array(nValues))
                 .is_some_and(|(vrs, values)| i.get_outputs(vrs, values))
     };
-    with_fast(instance, "fmi3GetFloat64", GETTABLE, fast, move || {
-        scalars(instance, "fmi3GetFloat64", GETTABLE, nValueReferences, nValues, |i| {
-            i.get_float64(In(valueReferences).slice(nValueReferences, "valueReferences")?, Out(values).slice(nValues, "values")?)
-        })
+    with_fast(instance, "fmi3GetFloat64", GETTABLE, fast, || get_float64(instance, valueReferences, nValueReferences, values, nValues))
+}
+
+#[inline(never)]
+extern "C" fn get_float64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    scalars(instance, "fmi3GetFloat64", GETTABLE, nValueReferences, nValues, |i| {
+        i.get_float64(In(valueReferences).slice(nValueReferences, "valueReferences")?, Out(values).slice(nValues, "values")?)
     })
 }
 
@@ -308,10 +320,19 @@ pub unsafe extern "C" fn fmi3SetFloat64(
                 .zip(In(values).array(nValues))
                 .is_some_and(|(vrs, values)| i.set_inputs(vrs, values))
     };
-    with_fast(instance, "fmi3SetFloat64", SETTABLE, fast, move || {
-        scalars(instance, "fmi3SetFloat64", SETTABLE, nValueReferences, nValues, |i| {
-            i.set_float64(In(valueReferences).slice(nValueReferences, "valueReferences")?, In(values).slice(nValues, "values")?)
-        })
+    with_fast(instance, "fmi3SetFloat64", SETTABLE, fast, || set_float64(instance, valueReferences, nValueReferences, values, nValues))
+}
+
+#[inline(never)]
+extern "C" fn set_float64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    scalars(instance, "fmi3SetFloat64", SETTABLE, nValueReferences, nValues, |i| {
+        i.set_float64(In(valueReferences).slice(nValueReferences, "valueReferences")?, In(values).slice(nValues, "values")?)
     })
 }
 
@@ -908,13 +929,15 @@ pub unsafe extern "C" fn fmi3DoStep(
         (*event, *terminate, *early, *last) = (false, false, false, time);
         true
     };
-    with_fast(instance, "fmi3DoStep", STEPPING, fast, move || {
+    with_fast(instance, "fmi3DoStep", STEPPING, fast, || {
         do_step(
             instance,
             currentCommunicationPoint,
             communicationStepSize,
             noSetFMUStatePriorToCurrentPoint,
-            [eventHandlingNeeded, terminateSimulation, earlyReturn],
+            eventHandlingNeeded,
+            terminateSimulation,
+            earlyReturn,
             lastSuccessfulTime,
         )
     })
@@ -922,12 +945,15 @@ pub unsafe extern "C" fn fmi3DoStep(
 
 /// `fmi3DoStep`'s general path: the step, with an intermediate update where the importer asked
 /// for one, or why it cannot be taken.
-fn do_step(
+#[inline(never)]
+extern "C" fn do_step(
     instance: fmi3Instance,
     currentCommunicationPoint: fmi3Float64,
     communicationStepSize: fmi3Float64,
     noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-    [eventHandlingNeeded, terminateSimulation, earlyReturn]: [*mut fmi3Boolean; 3],
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
     let arguments = move || {

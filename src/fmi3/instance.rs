@@ -506,14 +506,14 @@ impl Instance {
     // ---- FMU state --------------------------------------------------------------------
 
     pub fn get_state(&mut self, slot: &mut *mut std::ffi::c_void) -> Result<()> {
-        let saved = Saved { interface: self.interface, state: self.state, stop_time: self.stop_time, unit: self.access.unit.boxed_clone() };
+        let saved = Saved { interface: self.interface, state: self.state, stop_time: self.stop_time, unit: self.access.unit.clone() };
         self.saved.store(saved, slot)
     }
 
     pub fn set_state(&mut self, handle: *mut std::ffi::c_void) -> Result<()> {
         // A state this instance made fits it: same unit, same interface.
         let saved = self.saved.get(handle)?;
-        self.access.unit = saved.unit.boxed_clone();
+        self.access.unit = saved.unit.clone();
         self.state = saved.state;
         self.stop_time = saved.stop_time;
         Ok(())
@@ -528,7 +528,7 @@ impl Instance {
     }
 
     pub fn deserialize_state(&mut self, bytes: &[u8], slot: &mut *mut std::ffi::c_void) -> Result<()> {
-        let saved = Saved::deserialize(bytes, &*self.access.unit, self.interface)?;
+        let saved = Saved::deserialize(bytes, &self.access.unit, self.interface)?;
         self.saved.store(saved, slot)
     }
 

@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use super::{Input, Known, NONE, Role, Slot, Table, Type, Unit, Unknown};
+use super::{AnyUnit, Input, Known, NONE, Role, Slot, Table, Type, Unknown};
 use crate::error::{Error, Result};
 
 /// How a set reaches the unit.
@@ -24,7 +24,7 @@ pub type Rule<'a> = &'a dyn Fn(&Table, u32, Slot) -> std::result::Result<Settabl
 /// A unit driven by value reference. `names` are the layer's names of [`Type`]'s variants
 /// (FMI 2.0 Real, Integer, String; FMI 3.0 Float64, Int32, String).
 pub struct Access {
-    pub unit: Box<dyn Unit>,
+    pub unit: AnyUnit,
     /// The unit's table (a unit restored from an FMU state has the same), held apart so that
     /// the hot paths read it while they drive the unit.
     table: Arc<Table>,
@@ -32,7 +32,7 @@ pub struct Access {
 }
 
 impl Access {
-    pub fn new(unit: Box<dyn Unit>, names: [&'static str; 3]) -> Access {
+    pub fn new(unit: AnyUnit, names: [&'static str; 3]) -> Access {
         Access { table: unit.table().clone(), unit, names }
     }
 
@@ -117,10 +117,13 @@ impl Access {
         if !vrs.iter().zip(values).all(|(&vr, &v)| input_of.get(vr as usize).is_some_and(|input| input.admits(v))) {
             return false;
         }
-        let inputs = vrs.iter().map(|&vr| input_of[vr as usize].index as usize).zip(values);
-        match self.unit.inputs_mut() {
-            Some(cells) => inputs.for_each(|(i, &v)| cells[i] = v),
-            None => inputs.for_each(|(i, &v)| self.unit.set_input(i, v)),
+        // Checked already, the references are looked up with `get` all the same: the hot path
+        // then has no panic to unwind, and no frame.
+        let cells = self.unit.inputs_mut();
+        for (&vr, &v) in vrs.iter().zip(values) {
+            if let Some(cell) = input_of.get(vr as usize).and_then(|input| cells.get_mut(input.index as usize)) {
+                *cell = v;
+            }
         }
         true
     }

@@ -178,11 +178,6 @@ impl Car {
     fn model(&self) -> &Model {
         self.sim.model()
     }
-
-    #[inline(never)]
-    fn read_computed_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
-        read(self.sim.outputs(), &self.cell_of, vrs, values)
-    }
 }
 
 /// Reads the outputs with value references `vrs` from the simulator's `cells` through
@@ -201,10 +196,6 @@ fn read(cells: &[f64], cell_of: &[u32], vrs: &[u32], values: &mut [f64]) -> bool
 impl Unit for Car {
     fn table(&self) -> &Arc<Table> {
         &self.table
-    }
-
-    fn boxed_clone(&self) -> Box<dyn Unit> {
-        Box::new(self.clone())
     }
 
     fn reset(&mut self) {
@@ -252,12 +243,11 @@ impl Unit for Car {
         Ok(())
     }
 
+    #[inline(always)]
     fn read_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
-        // Computing them is a call, kept off the path after a step, which leaves them fresh.
-        match self.sim.fresh_outputs() {
-            Some(cells) => read(cells, &self.cell_of, vrs, values),
-            None => self.read_computed_outputs(vrs, values),
-        }
+        // A step leaves them fresh; where they are not (inputs set since), computing them is a
+        // call, left to the caller's general path so that this one makes none.
+        self.sim.fresh_outputs().is_some_and(|cells| read(cells, &self.cell_of, vrs, values))
     }
 
     #[inline]
@@ -265,8 +255,9 @@ impl Unit for Car {
         self.sim.set_input(i, value).expect("the FMI layer passes finite inputs");
     }
 
-    fn inputs_mut(&mut self) -> Option<&mut [f64]> {
-        Some(self.sim.inputs_mut())
+    #[inline(always)]
+    fn inputs_mut(&mut self) -> &mut [f64] {
+        self.sim.inputs_mut()
     }
 
     fn time(&self) -> f64 {
@@ -322,7 +313,7 @@ impl Unit for Car {
         out.f64(s.time);
     }
 
-    fn load(&self, r: &mut Reader) -> Result<Box<dyn Unit>> {
+    fn load(&self, r: &mut Reader) -> Result<Car> {
         let snapshot = Snapshot {
             parameters: r.f64s()?,
             start: r.f64s()?,
@@ -332,6 +323,6 @@ impl Unit for Car {
             time: r.f64()?,
         };
         let sim = Simulator::restore(self.sim.model().clone(), &snapshot)?;
-        Ok(Box::new(Car { table: self.table.clone(), sim, cell_of: self.cell_of.clone() }))
+        Ok(Car { table: self.table.clone(), sim, cell_of: self.cell_of.clone() })
     }
 }

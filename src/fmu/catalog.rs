@@ -6,7 +6,7 @@ use std::sync::Arc;
 use super::car::{self, Car};
 use super::controller::{self, Controller};
 use super::road::{self, Road};
-use super::{Table, Unit};
+use super::{AnyUnit, Table};
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::models;
@@ -104,11 +104,11 @@ impl Definition {
     }
 
     /// A new running instance, at its defaults.
-    pub fn instantiate(&self) -> Box<dyn Unit> {
+    pub fn instantiate(&self) -> AnyUnit {
         match &self.kind {
-            Kind::Car(model) => Box::new(Car::new(self.table.clone(), model.clone())),
-            Kind::Road => Box::new(Road::new(self.table.clone(), self.resources.clone())),
-            Kind::Controller => Box::new(Controller::new(self.table.clone())),
+            Kind::Car(model) => Car::new(self.table.clone(), model.clone()).into(),
+            Kind::Road => Road::new(self.table.clone(), self.resources.clone()).into(),
+            Kind::Controller => Controller::new(self.table.clone()).into(),
         }
     }
 }

@@ -149,7 +149,8 @@ pub struct Controller {
     table: Arc<Table>,
     law: Law,
     gains: Gains,
-    measured: Measured,
+    /// The measured values, in input order.
+    inputs: [f64; 4],
     /// The inputs' slopes over the coming step, in input order.
     slopes: [f64; 4],
     time: f64,
@@ -167,23 +168,19 @@ fn measured(values: [f64; 4]) -> Measured {
     Measured { body_v: values[0], body_a: values[1], wheel_v: values[2], suspension_v: values[3] }
 }
 
-fn measured_values(m: &Measured) -> [f64; 4] {
-    [m.body_v, m.body_a, m.wheel_v, m.suspension_v]
-}
-
 impl Controller {
     pub fn new(table: Arc<Table>) -> Controller {
-        Controller { table, law: DEFAULT_LAW, gains: gains(REALS.map(|r| r.1)), measured: Measured::default(), slopes: [0.0; 4], time: 0.0 }
+        Controller { table, law: DEFAULT_LAW, gains: gains(REALS.map(|r| r.1)), inputs: [0.0; 4], slopes: [0.0; 4], time: 0.0 }
     }
 
     fn command(&self) -> Command {
-        control::command(self.law, &self.gains, &self.measured)
+        control::command(self.law, &self.gains, &measured(self.inputs))
     }
 
     /// `∂(damping)/∂inputs`: nonzero only for the clipped skyhook inside its range, where
     /// `c = c_sky v_body / ė`.
     fn damping_partials(&self) -> [f64; 4] {
-        let m = &self.measured;
+        let m = &measured(self.inputs);
         let partials = control::partials(self.law, &self.gains, m);
         if self.law == Law::SemiSkyhook && partials[0] != 0.0 {
             let e = m.suspension_v;
@@ -194,17 +191,13 @@ impl Controller {
     }
 
     fn partials(&self, o: usize) -> [f64; 4] {
-        if o == FORCE { control::partials(self.law, &self.gains, &self.measured) } else { self.damping_partials() }
+        if o == FORCE { control::partials(self.law, &self.gains, &measured(self.inputs)) } else { self.damping_partials() }
     }
 }
 
 impl Unit for Controller {
     fn table(&self) -> &Arc<Table> {
         &self.table
-    }
-
-    fn boxed_clone(&self) -> Box<dyn Unit> {
-        Box::new(self.clone())
     }
 
     fn reset(&mut self) {
@@ -214,7 +207,7 @@ impl Unit for Controller {
     fn real(&mut self, role: Role) -> f64 {
         match role {
             Role::Parameter(i) => gain_values(&self.gains)[i],
-            Role::Input(i) => measured_values(&self.measured)[i],
+            Role::Input(i) => self.inputs[i],
             Role::Output(o) => self.output(o),
             _ => unreachable!("the controller has no states or calculated parameters"),
         }
@@ -226,7 +219,7 @@ impl Unit for Controller {
     }
 
     fn set_reals(&mut self, changes: &[(Role, f64)]) -> Result<()> {
-        let (mut coefficients, mut inputs) = (gain_values(&self.gains), measured_values(&self.measured));
+        let (mut coefficients, mut inputs) = (gain_values(&self.gains), self.inputs);
         for &(role, value) in changes {
             match role {
                 Role::Parameter(i) => coefficients[i] = value,
@@ -239,14 +232,16 @@ impl Unit for Controller {
         let gains = gains(coefficients);
         gains.check()?;
         self.gains = gains;
-        self.measured = measured(inputs);
+        self.inputs = inputs;
         Ok(())
     }
 
     fn set_input(&mut self, i: usize, value: f64) {
-        let mut inputs = measured_values(&self.measured);
-        inputs[i] = value;
-        self.measured = measured(inputs);
+        self.inputs[i] = value;
+    }
+
+    fn inputs_mut(&mut self) -> &mut [f64] {
+        &mut self.inputs
     }
 
     fn integer(&self, _role: Role) -> i32 {
@@ -275,12 +270,10 @@ impl Unit for Controller {
     /// Without a state, a step moves the inputs along their slopes to the step's end (where a
     /// master sets them next anyway) and the time.
     fn step(&mut self, start: f64, h: f64) -> Result<()> {
-        let mut inputs = measured_values(&self.measured);
-        for (x, s) in inputs.iter_mut().zip(&mut self.slopes) {
+        for (x, s) in self.inputs.iter_mut().zip(&mut self.slopes) {
             *x += *s * h;
             *s = 0.0;
         }
-        self.measured = measured(inputs);
         self.time = start + h;
         Ok(())
     }
@@ -339,12 +332,12 @@ impl Unit for Controller {
     fn save(&self, out: &mut Writer) {
         out.i32(self.law as i32);
         out.f64s(&gain_values(&self.gains));
-        out.f64s(&measured_values(&self.measured));
+        out.f64s(&self.inputs);
         out.f64s(&self.slopes);
         out.f64(self.time);
     }
 
-    fn load(&self, r: &mut Reader) -> Result<Box<dyn Unit>> {
+    fn load(&self, r: &mut Reader) -> Result<Controller> {
         let law = r.i32()?;
         let (gains, inputs, slopes, time) = (r.f64s()?, r.f64s()?, r.f64s()?, r.f64()?);
         if gains.len() != 4 || inputs.len() != 4 || slopes.len() != 4 {
@@ -362,6 +355,6 @@ impl Unit for Controller {
         }
         controller.slopes.copy_from_slice(&slopes);
         controller.time = time;
-        Ok(Box::new(controller))
+        Ok(controller)
     }
 }

@@ -259,7 +259,6 @@ pub enum Unknown {
 /// and changes nothing when it refuses them.
 pub trait Unit: Send {
     fn table(&self) -> &Arc<Table>;
-    fn boxed_clone(&self) -> Box<dyn Unit>;
     /// Back to the condition right after instantiation.
     fn reset(&mut self);
 
@@ -267,9 +266,10 @@ pub trait Unit: Send {
     fn real(&mut self, role: Role) -> f64;
     /// Output `o`.
     fn output(&mut self, o: usize) -> f64;
-    /// Reads the outputs with value references `vrs` into `values`, where the unit computes
-    /// them together: the hot path of a master's step. `false` when one of `vrs` is not an
-    /// output (or the unit has no such path): the caller then reads them one by one.
+    /// Reads the outputs with value references `vrs` into `values` where the unit has them at
+    /// hand, computed together (as after a step): the hot path of a master's step. `false` when
+    /// one of `vrs` is not an output or they would need computing (or the unit has no such
+    /// path): the caller then reads them one by one.
     fn read_outputs(&mut self, _vrs: &[u32], _values: &mut [f64]) -> bool {
         false
     }
@@ -279,9 +279,7 @@ pub trait Unit: Send {
     fn set_input(&mut self, i: usize, value: f64);
     /// The inputs, input `i` at `i`, for a caller that writes only admissible values, where
     /// the unit keeps them together: the hot path of a master's step.
-    fn inputs_mut(&mut self) -> Option<&mut [f64]> {
-        None
-    }
+    fn inputs_mut(&mut self) -> &mut [f64];
     fn integer(&self, _role: Role) -> i32 {
         unreachable!("the table has no Integer variables")
     }
@@ -308,6 +306,7 @@ pub trait Unit: Send {
     /// A master's communication step from `current` by `h` where it is admitted (see
     /// [`access::step_admitted`]) and succeeds: whether it was taken (else nothing changed).
     /// One call into the unit, which reads its time inside.
+    #[inline(always)]
     fn try_step(&mut self, current: f64, h: f64, stop: Option<f64>) -> bool {
         access::step_admitted(current, h, self.time(), stop) && self.step(current, h).is_ok()
     }
@@ -334,5 +333,89 @@ pub trait Unit: Send {
     /// Appends everything that makes up the run (parameters, state, inputs, time) to `out`.
     fn save(&self, out: &mut state::Writer);
     /// A unit in the condition `save` wrote, after checking it fits this unit.
-    fn load(&self, saved: &mut state::Reader) -> Result<Box<dyn Unit>>;
+    fn load(&self, saved: &mut state::Reader) -> Result<Self>
+    where
+        Self: Sized;
+}
+
+/// `match` over the kinds of [`AnyUnit`], binding the unit to `$u` in `$body`.
+macro_rules! each_kind {
+    ($unit:expr, $u:ident => $body:expr) => {
+        match $unit {
+            AnyUnit::Car($u) => $body,
+            AnyUnit::Road($u) => $body,
+            AnyUnit::Controller($u) => $body,
+        }
+    };
+}
+
+/// The unit behind an instance, of whichever kind. A `match` rather than a trait object: a
+/// master's per-step calls ([`AnyUnit::inputs_mut`], [`AnyUnit::try_step`],
+/// [`AnyUnit::read_outputs`]) then reach the unit's own code inlined, without an indirect call;
+/// everything else goes through [`Unit`] by dereference.
+// The car is held inline, its hot fields one load away from the instance's; an instance holds
+// one unit, so the size of the others costs nothing.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone)]
+pub enum AnyUnit {
+    Car(car::Car),
+    Road(road::Road),
+    Controller(controller::Controller),
+}
+
+impl AnyUnit {
+    /// [`Unit::inputs_mut`].
+    #[inline(always)]
+    pub fn inputs_mut(&mut self) -> &mut [f64] {
+        each_kind!(self, u => u.inputs_mut())
+    }
+
+    /// [`Unit::try_step`].
+    #[inline(always)]
+    pub fn try_step(&mut self, current: f64, h: f64, stop: Option<f64>) -> bool {
+        each_kind!(self, u => u.try_step(current, h, stop))
+    }
+
+    /// [`Unit::read_outputs`].
+    #[inline(always)]
+    pub fn read_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
+        each_kind!(self, u => u.read_outputs(vrs, values))
+    }
+
+    /// [`Unit::load`]: a unit of this kind in the condition `saved` holds.
+    pub fn load(&self, saved: &mut state::Reader) -> Result<AnyUnit> {
+        Ok(each_kind!(self, u => AnyUnit::from(u.load(saved)?)))
+    }
+}
+
+impl std::ops::Deref for AnyUnit {
+    type Target = dyn Unit;
+
+    fn deref(&self) -> &(dyn Unit + 'static) {
+        each_kind!(self, u => u)
+    }
+}
+
+impl std::ops::DerefMut for AnyUnit {
+    fn deref_mut(&mut self) -> &mut (dyn Unit + 'static) {
+        each_kind!(self, u => u)
+    }
+}
+
+impl From<car::Car> for AnyUnit {
+    fn from(unit: car::Car) -> AnyUnit {
+        AnyUnit::Car(unit)
+    }
+}
+
+impl From<road::Road> for AnyUnit {
+    fn from(unit: road::Road) -> AnyUnit {
+        AnyUnit::Road(unit)
+    }
+}
+
+impl From<controller::Controller> for AnyUnit {
+    fn from(unit: controller::Controller) -> AnyUnit {
+        AnyUnit::Controller(unit)
+    }
 }

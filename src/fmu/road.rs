@@ -354,10 +354,6 @@ impl Unit for Road {
         &self.table
     }
 
-    fn boxed_clone(&self) -> Box<dyn Unit> {
-        Box::new(self.clone())
-    }
-
     fn reset(&mut self) {
         *self = Road::new(self.table.clone(), self.resources.as_deref().cloned());
     }
@@ -411,6 +407,10 @@ impl Unit for Road {
 
     fn set_input(&mut self, _i: usize, value: f64) {
         self.speed = value;
+    }
+
+    fn inputs_mut(&mut self) -> &mut [f64] {
+        std::slice::from_mut(&mut self.speed)
     }
 
     fn integer(&self, role: Role) -> i32 {
@@ -586,7 +586,7 @@ impl Unit for Road {
         out.f64s(&[self.start, self.distance, self.speed, self.acceleration, self.time]);
     }
 
-    fn load(&self, r: &mut Reader) -> Result<Box<dyn Unit>> {
+    fn load(&self, r: &mut Reader) -> Result<Road> {
         let reals = r.f64s()?;
         let integers = [r.i32()?, r.i32()?, r.i32()?, r.i32()?];
         let file = r.text()?;
@@ -608,6 +608,6 @@ impl Unit for Road {
         road.distance = run[1];
         road.acceleration = run[3];
         road.time = run[4];
-        Ok(Box::new(road))
+        Ok(road)
     }
 }

@@ -6,7 +6,7 @@ use std::ffi::c_void;
 
 pub use super::Edition;
 use super::state::{self, Writer};
-use super::{Interface, Unit};
+use super::{AnyUnit, Interface};
 use crate::error::{Error, Result};
 
 /// The calling-sequence state of one FMI layer, as an FMU state records it.
@@ -21,7 +21,7 @@ pub struct Saved<S> {
     pub interface: Interface,
     pub state: S,
     pub stop_time: Option<f64>,
-    pub unit: Box<dyn Unit>,
+    pub unit: AnyUnit,
 }
 
 impl<S: Sequence> Saved<S> {
@@ -38,7 +38,7 @@ impl<S: Sequence> Saved<S> {
     }
 
     /// Reads a serialized state of the unit `like` runs, for an instance of `interface`.
-    pub fn deserialize(bytes: &[u8], like: &dyn Unit, interface: Interface) -> Result<Saved<S>> {
+    pub fn deserialize(bytes: &[u8], like: &AnyUnit, interface: Interface) -> Result<Saved<S>> {
         let table = like.table();
         let mut r = state::open(bytes, &table.guid, &table.name)?;
         let owner = r.u8()?;

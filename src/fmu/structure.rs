@@ -5,7 +5,7 @@
 //! Integer parameters select among behaviours (a road's profile, say): the analysis is repeated
 //! with each of them at every other admissible value, and the dependencies are the union.
 
-use super::{Causality, Definition, Known, Role, Start, Type, Unit, Unknown};
+use super::{AnyUnit, Causality, Definition, Known, Role, Start, Type, Unknown};
 
 /// How an output's direct dependency on an input behaves (FMI `dependenciesKind`), from the
 /// most to the least particular.
@@ -56,7 +56,7 @@ fn integer_settings(definition: &Definition) -> Vec<Vec<(Role, i32)>> {
 
 /// A fresh instance with the Integer parameters of `integers` and every Real parameter at its
 /// generic value of `set`.
-fn generic_unit(definition: &Definition, set: usize, integers: &[(Role, i32)]) -> Box<dyn Unit> {
+fn generic_unit(definition: &Definition, set: usize, integers: &[(Role, i32)]) -> AnyUnit {
     let mut unit = definition.instantiate();
     if !integers.is_empty() {
         unit.set_integers(integers).expect("admissible Integer values");
@@ -118,7 +118,7 @@ pub fn linear_dependencies(definition: &Definition, rows: Rows) -> Vec<Vec<(usiz
     // Whether moving one input alone moves an output: a law that switches on an input's sign
     // (a semi-active damper) depends on it where its partial is 0 on both sides.
     let jumps = |integers: &[(Role, i32)]| -> Vec<Vec<bool>> {
-        let outputs = |unit: &mut Box<dyn Unit>| -> Vec<u64> { (0..unknowns.len()).map(|o| unit.output(o).to_bits()).collect() };
+        let outputs = |unit: &mut AnyUnit| -> Vec<u64> { (0..unknowns.len()).map(|o| unit.output(o).to_bits()).collect() };
         let base = outputs(&mut unit_at(0, 3, integers, None));
         let moved: Vec<Option<Vec<u64>>> = knowns
             .iter()
