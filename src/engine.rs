@@ -239,8 +239,9 @@ pub struct Discrete {
     /// `S = ∫₀ʰ e^{A(h-s)} B s ds`: the response to input slopes.
     slope: Panels,
     layout: Layout,
-    /// The step for this size, chosen once (see [`Discrete::advance`]).
-    advance: Advance,
+    /// The steps for this size, inputs held and sloped, chosen once (see
+    /// [`Discrete::advance`]).
+    advance: [Advance; 2],
     #[cfg(test)]
     fixed: bool,
 }
@@ -269,8 +270,10 @@ fn generic_advance(d: &Discrete, z: &mut [f64], slopes: Option<&[f64]>, next: &m
 
 /// The step for `N` states in `P` panels over `C` columns of `z`, then `R` rows in `Q` panels:
 /// the product, the check, the copy and the rows' product in one function of fixed sizes,
-/// the next state and the broadcast entries of `z` in registers throughout.
-fn fixed_advance<const P: usize, const N: usize, const C: usize, const Q: usize, const R: usize>(
+/// the next state and the broadcast entries of `z` in registers throughout. Its `SLOPED`
+/// edition is the one [`Discrete::advance`] calls with slopes: with them held, the step makes
+/// no call and needs no frame.
+fn fixed_advance<const SLOPED: bool, const P: usize, const N: usize, const C: usize, const Q: usize, const R: usize>(
     d: &Discrete,
     z: &mut [f64],
     slopes: Option<&[f64]>,
@@ -279,7 +282,7 @@ fn fixed_advance<const P: usize, const N: usize, const C: usize, const Q: usize,
 ) -> bool {
     let mut next = [[0.0; LANES]; P];
     fixed_product::<P, N, C>(&d.transition, z, &mut next, false);
-    if let Some(du) = slopes {
+    if SLOPED && let Some(du) = slopes {
         d.slope.multiply(du, &mut next, true);
     }
     let next: [f64; N] = std::array::from_fn(|i| next[i / LANES][i % LANES]);
@@ -296,15 +299,15 @@ fn fixed_advance<const P: usize, const N: usize, const C: usize, const Q: usize,
     true
 }
 
-/// The step for `states` states over `columns` columns of `z`, then `rows` rows, and whether
-/// it is a fixed-size one: for the shipped and example models' sizes (a test keeps the list
-/// complete), else the generic one, with the same results.
-fn advance(states: usize, columns: usize, rows: usize) -> (Advance, bool) {
+/// The steps (inputs held, inputs sloped) for `states` states over `columns` columns of `z`,
+/// then `rows` rows, and whether they are fixed-size ones: for the shipped and example models'
+/// sizes (a test keeps the list complete), else the generic one, with the same results.
+fn advance(states: usize, columns: usize, rows: usize) -> ([Advance; 2], bool) {
     macro_rules! fixed {
         ($(($p:literal, $n:literal, $c:literal, $q:literal, $r:literal)),*) => {
             match (states, columns, rows) {
-                $(($n, $c, $r) => (fixed_advance::<$p, $n, $c, $q, $r>, true),)*
-                _ => (generic_advance, false),
+                $(($n, $c, $r) => ([fixed_advance::<false, $p, $n, $c, $q, $r>, fixed_advance::<true, $p, $n, $c, $q, $r>], true),)*
+                _ => ([generic_advance; 2], false),
             }
         };
     }
@@ -371,7 +374,7 @@ impl Discrete {
         Discrete {
             transition: self.transition.with_generic_kernel(),
             slope: self.slope.with_generic_kernel(),
-            advance: generic_advance,
+            advance: [generic_advance; 2],
             fixed: false,
             ..self.clone()
         }
@@ -395,7 +398,7 @@ impl Discrete {
     /// for sizes without a fixed-size step.
     #[inline]
     pub fn advance(&self, z: &mut [f64], slopes: Option<&[f64]>, scratch: &mut [[f64; LANES]], then: Option<Then>) -> bool {
-        (self.advance)(self, z, slopes, scratch, then)
+        self.advance[usize::from(slopes.is_some())](self, z, slopes, scratch, then)
     }
 }
 
@@ -413,19 +416,17 @@ impl StepCache {
         self.entries.clear();
     }
 
-    /// The discretization for step `h`, computed with `make` if it is not cached; a failure
-    /// of `make` is passed on and caches nothing.
-    #[inline]
-    pub fn get(&mut self, h: f64, make: impl FnOnce() -> Result<Discrete>) -> Result<&Discrete> {
-        // A master that keeps its step size asks for the most recent one.
-        if self.entries.first().is_some_and(|(k, _)| *k == h.to_bits()) {
-            return Ok(&self.entries[0].1);
-        }
-        self.find(h, make)
+    /// The discretization for step `h` if it is the most recent one: what a master that keeps
+    /// its step size asks for.
+    #[inline(always)]
+    pub fn recent(&self, h: f64) -> Option<&Discrete> {
+        self.entries.first().filter(|(k, _)| *k == h.to_bits()).map(|(_, d)| d)
     }
 
+    /// Makes the discretization for step `h` the most recent one, computed with `make` if it
+    /// is not cached; a failure of `make` is passed on and caches nothing.
     #[inline(never)]
-    fn find(&mut self, h: f64, make: impl FnOnce() -> Result<Discrete>) -> Result<&Discrete> {
+    pub fn prepare(&mut self, h: f64, make: impl FnOnce() -> Result<Discrete>) -> Result<()> {
         let key = h.to_bits();
         match self.entries.iter().position(|(k, _)| *k == key) {
             Some(0) => {}
@@ -436,7 +437,7 @@ impl StepCache {
                 self.entries.insert(0, (key, discrete));
             }
         }
-        Ok(&self.entries[0].1)
+        Ok(())
     }
 }
 

@@ -314,27 +314,41 @@ impl Simulator {
     /// present time but for roundoff, so that the time follows the master without drifting.
     #[inline(always)]
     pub fn step_from(&mut self, start: f64, h: f64) -> Result<()> {
-        if self.sloped { self.step_sloped(start, h) } else { self.advance::<false>(start, h) }
+        if self.try_step_from(start, h) { Ok(()) } else { self.step_otherwise(start, h) }
     }
 
-    #[inline(never)]
-    fn step_sloped(&mut self, start: f64, h: f64) -> Result<()> {
-        self.advance::<true>(start, h)
-    }
-
-    /// The step, with the inputs moving at their slopes when `SLOPED` (one branch on that on
-    /// the way, instead of one before and one after the product).
+    /// [`Simulator::step_from`] in the common case, the inputs held and the step size the
+    /// most recent one, where the state stays finite: whether it was taken (else nothing
+    /// changed).
     #[inline(always)]
-    fn advance<const SLOPED: bool>(&mut self, start: f64, h: f64) -> Result<()> {
+    pub fn try_step_from(&mut self, start: f64, h: f64) -> bool {
+        !self.sloped && self.advance::<false>(start, h)
+    }
+
+    /// [`Simulator::step_from`] where [`Simulator::try_step_from`] did not take it: a new step
+    /// size, moving inputs, or why it cannot be taken.
+    #[inline(never)]
+    fn step_otherwise(&mut self, start: f64, h: f64) -> Result<()> {
         // The discretization checks the step size (a cached one has been checked).
         let (ss, outputs) = (&self.derived.state_space, &self.derived.outputs.rows);
-        let discrete = self.steps.get(h, move || Discrete::try_new(&ss.a, &ss.b, h, outputs.rows()))?;
-        let (z, products) = self.cells.split_at_mut(self.layout.len());
+        self.steps.prepare(h, || Discrete::try_new(&ss.a, &ss.b, h, outputs.rows()))?;
+        let taken = if self.sloped { self.advance::<true>(start, h) } else { self.advance::<false>(start, h) };
+        if taken { Ok(()) } else { Err(Error::Step(format!("the state after a step of {h} s is not finite"))) }
+    }
+
+    /// The step with the most recent discretization if it is for `h` (else `false`), with the
+    /// inputs moving at their slopes when `SLOPED` (one branch on that on the way, instead of
+    /// one before and one after the product); `false`, changing nothing, where the state would
+    /// not be finite.
+    #[inline(always)]
+    fn advance<const SLOPED: bool>(&mut self, start: f64, h: f64) -> bool {
+        let Some(discrete) = self.steps.recent(h) else { return false };
+        let Some((z, products)) = self.cells.split_at_mut_checked(self.layout.len()) else { return false };
         // With the inputs held, the outputs at the new state come with the step (a master reads
         // them next); inputs that move change them after it.
-        let then = (!SLOPED).then_some((outputs, products.as_chunks_mut::<LANES>().0));
+        let then = (!SLOPED).then_some((&self.derived.outputs.rows, products.as_chunks_mut::<LANES>().0));
         if !discrete.advance(z, SLOPED.then_some(self.du.as_slice()), &mut self.scratch, then) {
-            return Err(Error::Step(format!("the state after a step of {h} s is not finite")));
+            return false;
         }
         if SLOPED {
             for (u, du) in z[self.layout.states..].iter_mut().zip(self.du.iter_mut()) {
@@ -345,7 +359,7 @@ impl Simulator {
         }
         self.derived.stepped(!SLOPED);
         self.time = start + h;
-        Ok(())
+        true
     }
 
     pub fn snapshot(&self) -> Snapshot {
@@ -422,7 +436,7 @@ mod tests {
                 missing.push(format!("{name} {what}: {} rows, {} columns", panels.rows(), panels.to_matrix().ncols()));
             }
             let h = 1e-3;
-            let discrete = sim.steps.get(h, || unreachable!("the step is cached")).expect("cached");
+            let discrete = sim.steps.recent(h).expect("the step is cached");
             if !discrete.is_fixed_size() {
                 missing.push(format!(
                     "{name} step: {} states, {} inputs, {} output rows",

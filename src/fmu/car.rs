@@ -2,6 +2,7 @@
 
 use std::sync::Arc;
 
+use super::access;
 use super::state::{Reader, Writer};
 use super::{Capabilities, Causality, Initial, Known, NONE, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
 use crate::error::{Error, Result};
@@ -271,6 +272,12 @@ impl Unit for Car {
     #[inline(always)]
     fn step(&mut self, start: f64, h: f64) -> Result<()> {
         self.sim.step_from(start, h)
+    }
+
+    /// The common case only, without a call: see [`Simulator::try_step_from`].
+    #[inline(always)]
+    fn try_step(&mut self, current: f64, h: f64, stop: Option<f64>) -> bool {
+        access::step_admitted(current, h, self.sim.time(), stop) && self.sim.try_step_from(current, h)
     }
 
     fn set_input_slopes(&mut self, slopes: &[(usize, f64)]) {

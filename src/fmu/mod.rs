@@ -304,8 +304,9 @@ pub trait Unit: Send {
     /// changes.
     fn step(&mut self, start: f64, h: f64) -> Result<()>;
     /// A master's communication step from `current` by `h` where it is admitted (see
-    /// [`access::step_admitted`]) and succeeds: whether it was taken (else nothing changed).
-    /// One call into the unit, which reads its time inside.
+    /// [`access::step_admitted`]) and succeeds: whether it was taken (else nothing changed,
+    /// and the caller's general path takes it or says why not). A unit may leave cases that
+    /// need more work (a new step size) to that path.
     #[inline(always)]
     fn try_step(&mut self, current: f64, h: f64, stop: Option<f64>) -> bool {
         access::step_admitted(current, h, self.time(), stop) && self.step(current, h).is_ok()
