@@ -63,7 +63,7 @@ fn packaged_fmus_carry_the_committed_description_and_their_resource() {
 fn two_runs_of_the_generator_write_the_same_bytes() {
     let runs: Vec<PathBuf> = (0..2)
         .map(|k| {
-            let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("descriptions-{}-{k}", std::process::id()));
+            let out = common::scratch_dir(&format!("descriptions-{k}"));
             let status = Command::new(env!("CARGO_BIN_EXE_ridefmu")).arg("model-descriptions").arg("--out").arg(&out).output().unwrap();
             assert!(status.status.success());
             out

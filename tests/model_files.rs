@@ -7,7 +7,6 @@ mod common;
 
 use std::ffi::CString;
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::path::PathBuf;
 use std::process::Command;
 
 use common::*;
@@ -120,8 +119,7 @@ fn rigid_modes_are_reported_not_refused() {
 
 #[test]
 fn package_refuses_a_bad_file_and_writes_nothing() {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("bad-model-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("bad-model");
     let bad = dir.join("car.toml");
     std::fs::write(&bad, edit("stiffness = 10000", "stiffness = -1")).unwrap();
     let out = dir.join("out");
@@ -164,8 +162,7 @@ fn instantiate_with(name: &str, guid: &str, folder: Option<&std::path::Path>) ->
 #[test]
 fn instantiation_refuses_a_missing_or_altered_resource_file() {
     let guid = guid("QuarterCar2DOF");
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("resources-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("resources");
     assert!(instantiate_with("no-location", &guid, None).is_null());
     assert!(last_message("no-location").contains("fmuResourceLocation is NULL"));
     assert!(instantiate_with("no-file", &guid, Some(&dir)).is_null());

@@ -1,7 +1,8 @@
 //! `ridefmu sweep --parquet`: the Parquet file holds the CSV's table, typed, value for value,
 //! bad designs included; an unwritable path is refused by name.
 
-use std::path::PathBuf;
+mod common;
+
 use std::process::{Command, Output};
 
 use parquet::basic::{LogicalType, Repetition, Type as Physical};
@@ -10,19 +11,13 @@ use parquet::record::Field;
 
 const ROAD: [&str; 7] = ["--road-class", "C", "--speed", "50km/h", "--white", "--set", "rayleigh.beta=0"];
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("sweep-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 fn sweep(args: &[&std::ffi::OsStr]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_ridefmu")).arg("sweep").arg("QuarterCar2DOF").args(ROAD).args(args).output().unwrap()
 }
 
 #[test]
 fn the_parquet_file_is_the_csv_typed_value_for_value() {
-    let dir = scratch("parquet");
+    let dir = common::scratch_dir("parquet");
     let designs = dir.join("designs.csv");
     // Two bad designs: a negative mass (not physical) and a value that is not a number.
     std::fs::write(&designs, "body.mass,suspension.damping\n300,1500\n-5,1500\n300,abc\n400,800\n250,1000\n").unwrap();
@@ -93,7 +88,7 @@ fn the_parquet_file_is_the_csv_typed_value_for_value() {
 
 #[test]
 fn an_unwritable_parquet_path_is_refused_by_name() {
-    let missing = scratch("unwritable").join("no-such-folder").join("sweep.parquet");
+    let missing = common::scratch_dir("unwritable").join("no-such-folder").join("sweep.parquet");
     let done = sweep(&[
         "--vary".as_ref(),
         "suspension.damping=500..3000".as_ref(),

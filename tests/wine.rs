@@ -304,7 +304,7 @@ fn count(text: &str, pattern: &str) -> usize {
 fn win64_matches_linux64(model: &str) {
     let (linux_driver, windows_driver) = drivers();
     // The whole FMU unpacked, as an importer does: the resource location is its resources/.
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("wine-{}-{model}", std::process::id()));
+    let dir = common::scratch_dir(&format!("wine-{model}"));
     zip::ZipArchive::new(std::fs::File::open(fmu(model)).unwrap()).unwrap().extract(&dir).unwrap();
     let resources = dir.join("resources");
     let v = variables(model);

@@ -254,6 +254,30 @@ pub fn first_road(model: &str) -> String {
     first.name.clone()
 }
 
+/// A fresh folder `name` of this test process, under the target's temporary folder in
+/// `run-{pid}`. The folders of earlier runs whose processes are gone are removed first (on
+/// Linux, where `/proc` tells), so that repeated runs do not fill the disk.
+pub fn scratch_dir(name: &str) -> PathBuf {
+    static RUN: OnceLock<PathBuf> = OnceLock::new();
+    let run = RUN.get_or_init(|| {
+        let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
+        if cfg!(target_os = "linux") {
+            for entry in std::fs::read_dir(tmp).into_iter().flatten().flatten() {
+                let name = entry.file_name();
+                let ended = name.to_str().and_then(|n| n.strip_prefix("run-")).is_some_and(|pid| !Path::new("/proc").join(pid).exists());
+                if ended {
+                    // Another process may be removing it too.
+                    let _ = std::fs::remove_dir_all(entry.path());
+                }
+            }
+        }
+        tmp.join(format!("run-{}", std::process::id()))
+    });
+    let dir = run.join(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
 /// The folder with every model packaged, made once per test binary by `ridefmu package`
 /// (or handed down by a parent test process in `RIDEFMU_TEST_FMU_DIR`).
 pub fn fmu_dir() -> &'static Path {
@@ -262,7 +286,7 @@ pub fn fmu_dir() -> &'static Path {
         if let Some(dir) = std::env::var_os("RIDEFMU_TEST_FMU_DIR") {
             return PathBuf::from(dir);
         }
-        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fmus-{}", std::process::id()));
+        let dir = scratch_dir("fmus");
         // Every shipped unit, then the examples from their files.
         let examples = example_files().into_iter().flat_map(|f| ["--model".into(), f.into_os_string()]).collect::<Vec<_>>();
         for extra in [Vec::new(), examples] {
