@@ -23,10 +23,11 @@ pub struct In<T>(pub *const T);
 #[derive(Clone, Copy)]
 pub struct Out<T>(pub *mut T);
 
-/// Whether `n` values of `T` are no more bytes than a Rust slice may span.
+/// Whether there are values, `n > 0`, and `n` values of `T` are no more bytes than a Rust slice
+/// may span: one comparison (`n - 1` wraps for 0).
 #[inline(always)]
-fn spannable<T>(n: usize) -> bool {
-    n <= isize::MAX as usize / size_of::<T>().max(1)
+fn some_spannable<T>(n: usize) -> bool {
+    n.wrapping_sub(1) < isize::MAX as usize / size_of::<T>().max(1)
 }
 
 /// Off the hot path: the message of a refused array argument.
@@ -46,11 +47,12 @@ impl<T> In<T> {
     }
 
     /// [`In::slice`] without the reason, for a fast path that leaves refusals to the general
-    /// one, NULL included (whatever `n`).
+    /// one, and NULL and empty arrays too (whatever an empty array's pointer is, it makes no
+    /// slice).
     #[inline(always)]
     pub fn array<'a>(self, n: usize) -> Option<&'a [T]> {
         // SAFETY: the module's contract: a non-NULL array argument holds `n` valid elements.
-        (!self.0.is_null() && spannable::<T>(n)).then(|| unsafe { std::slice::from_raw_parts(self.0, n) })
+        (!self.0.is_null() && some_spannable::<T>(n)).then(|| unsafe { std::slice::from_raw_parts(self.0, n) })
     }
 
     pub fn get<'a>(self) -> Option<&'a T> {
@@ -69,11 +71,12 @@ impl<T> Out<T> {
     }
 
     /// [`Out::slice`] without the reason, for a fast path that leaves refusals to the general
-    /// one, NULL included (whatever `n`).
+    /// one, and NULL and empty arrays too (whatever an empty array's pointer is, it makes no
+    /// slice).
     #[inline(always)]
     pub fn array<'a>(self, n: usize) -> Option<&'a mut [T]> {
         // SAFETY: the module's contract: a non-NULL array argument holds `n` writable elements.
-        (!self.0.is_null() && spannable::<T>(n)).then(|| unsafe { std::slice::from_raw_parts_mut(self.0, n) })
+        (!self.0.is_null() && some_spannable::<T>(n)).then(|| unsafe { std::slice::from_raw_parts_mut(self.0, n) })
     }
 
     pub fn get<'a>(self, what: &str) -> Result<&'a mut T> {
