@@ -245,9 +245,8 @@ fn exercise(definition: &Definition) {
     }
     let inputs = table.variables.iter().filter(|v| matches!(v.role, Role::Input(_))).count();
     for k in 0..20 {
-        for i in 0..inputs {
-            unit.set_input(i, 0.01 * (k as f64 * 0.3 + i as f64).sin());
-        }
+        let changes: Vec<(Role, f64)> = (0..inputs).map(|i| (Role::Input(i), 0.01 * (k as f64 * 0.3 + i as f64).sin())).collect();
+        unit.set_reals(&changes).expect("finite inputs");
         match unit.step(k as f64 * 0.01, 0.01) {
             Ok(()) => {}
             // Extreme mutated values may give a step the engine refuses: that must be an error.

@@ -466,9 +466,10 @@ impl Instance {
             self.access.unit.set_input_slopes(&slopes.iter().map(|&(i, _)| (i, 0.0)).collect::<Vec<_>>());
             return Err(e);
         }
-        // The inputs end exactly at the values set, not at start + slope · h.
+        // The inputs end exactly at the values set (checked when set), not at start + slope · h.
+        let inputs = self.access.unit.inputs_mut();
         for &(i, end) in &step.ends {
-            self.access.unit.set_input(i, end);
+            inputs[i] = end;
         }
         Ok(())
     }

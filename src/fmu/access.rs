@@ -118,7 +118,7 @@ impl Access {
             return false;
         }
         // Checked already, the references are looked up with `get` all the same: the hot path
-        // then has no panic to unwind, and no frame.
+        // then has no panic to unwind.
         let cells = self.unit.inputs_mut();
         for (&vr, &v) in vrs.iter().zip(values) {
             if let Some(cell) = input_of.get(vr as usize).and_then(|input| cells.get_mut(input.index as usize)) {

@@ -251,11 +251,6 @@ impl Unit for Car {
         self.sim.fresh_outputs().is_some_and(|cells| read(cells, &self.cell_of, vrs, values))
     }
 
-    #[inline]
-    fn set_input(&mut self, i: usize, value: f64) {
-        self.sim.set_input(i, value).expect("the FMI layer passes finite inputs");
-    }
-
     #[inline(always)]
     fn inputs_mut(&mut self) -> &mut [f64] {
         self.sim.inputs_mut()

@@ -236,10 +236,6 @@ impl Unit for Controller {
         Ok(())
     }
 
-    fn set_input(&mut self, i: usize, value: f64) {
-        self.inputs[i] = value;
-    }
-
     fn inputs_mut(&mut self) -> &mut [f64] {
         &mut self.inputs
     }

@@ -275,10 +275,8 @@ pub trait Unit: Send {
     }
     /// Sets Real parameters, start values and inputs: all of them, or none.
     fn set_reals(&mut self, changes: &[(Role, f64)]) -> Result<()>;
-    /// Sets one input to a finite value.
-    fn set_input(&mut self, i: usize, value: f64);
-    /// The inputs, input `i` at `i`, for a caller that writes only admissible values, where
-    /// the unit keeps them together: the hot path of a master's step.
+    /// The inputs, input `i` at `i`, for a caller that writes only admissible values (finite,
+    /// at least the input's `min`): a master's per-step sets take this way.
     fn inputs_mut(&mut self) -> &mut [f64];
     fn integer(&self, _role: Role) -> i32 {
         unreachable!("the table has no Integer variables")

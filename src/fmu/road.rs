@@ -405,10 +405,6 @@ impl Unit for Road {
         Ok(())
     }
 
-    fn set_input(&mut self, _i: usize, value: f64) {
-        self.speed = value;
-    }
-
     fn inputs_mut(&mut self) -> &mut [f64] {
         std::slice::from_mut(&mut self.speed)
     }
