@@ -290,7 +290,8 @@ impl Instance {
 
     // ---- Co-Simulation ----------------------------------------------------------------
 
-    /// [`Instance::do_step`] where it succeeds.
+    /// [`Instance::do_step`] where it succeeds in the common case (see
+    /// [`crate::fmu::Unit::try_step`]).
     #[inline(always)]
     pub fn step(&mut self, current: f64, h: f64) -> bool {
         self.access.try_step(current, h, self.stop_time)

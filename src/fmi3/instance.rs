@@ -191,7 +191,8 @@ impl Instance {
     }
 
     /// [`Instance::begin_step`] where no intermediate update is asked for and the step
-    /// succeeds; then the instance time, for `lastSuccessfulTime`.
+    /// succeeds in the common case (see [`crate::fmu::Unit::try_step`]); then the instance
+    /// time, for `lastSuccessfulTime`.
     #[inline(always)]
     pub fn step(&mut self, current: f64, h: f64) -> Option<f64> {
         (self.intermediate.is_none() && self.access.try_step(current, h, self.stop_time)).then(|| self.access.unit.time())

@@ -82,8 +82,9 @@ impl Access {
         if self.get_outputs(vrs, values) { Ok(()) } else { self.get_reals_one_by_one(vrs, values) }
     }
 
-    /// A master's per-step call: outputs only, read in one call to the unit; `false` for any
-    /// other variable (which sends the whole call to the general path).
+    /// A master's per-step call: outputs only, read together where the unit has them at hand
+    /// (see [`super::Unit::read_outputs`]); `false` for anything else (which sends the whole
+    /// call to the general path).
     #[inline(always)]
     pub fn get_outputs(&mut self, vrs: &[u32], values: &mut [f64]) -> bool {
         self.unit.read_outputs(vrs, values)
