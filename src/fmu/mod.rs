@@ -302,7 +302,7 @@ pub trait Unit: Send {
     /// changes.
     fn step(&mut self, start: f64, h: f64) -> Result<()>;
     /// A master's communication step from `current` by `h` where it is admitted (see
-    /// [`access::step_admitted`]) and succeeds: whether it was taken (else nothing changed,
+    /// `access::step_admitted`) and succeeds: whether it was taken (else nothing changed,
     /// and the caller's general path takes it or says why not). A unit may leave cases that
     /// need more work (a new step size) to that path.
     #[inline(always)]
