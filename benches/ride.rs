@@ -4,9 +4,9 @@
 
 use std::time::Instant;
 
-use ridefmu::analysis::ride::{self, Ride, Rms};
-use ridefmu::models;
-use ridefmu::road::Tracks;
+use ridefmu_core::analysis::ride::{self, Ride, Rms};
+use ridefmu_core::models;
+use ridefmu_core::road::Tracks;
 
 /// Median seconds of `runs` calls.
 fn time(runs: usize, mut f: impl FnMut()) -> f64 {

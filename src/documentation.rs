@@ -6,10 +6,10 @@ use std::fmt::Write;
 
 use nalgebra::DMatrix;
 
-use crate::fmu::{Causality, Definition, Edition, Start};
-use crate::model::Model;
-use crate::system::{Mechanics, Modes};
-use crate::{fmi2, fmi3};
+use ridefmu_core::assembly::{Mechanics, Modes};
+use ridefmu_core::model::Model;
+use ridefmu_runtime::fmu::{Causality, Definition, Edition, Start};
+use ridefmu_runtime::{fmi2, fmi3};
 
 /// Text for HTML content and attribute values.
 pub fn escape(s: &str) -> String {
@@ -36,9 +36,9 @@ fn geometry(model: &Model, element: usize) -> String {
     for (i, coefficient) in &e.geometry {
         let name = &model.states[*i].0;
         terms.push(match coefficient {
-            crate::model::Expr::Number(c) if *c == 1.0 => format!("+ {name}"),
-            crate::model::Expr::Number(c) if *c == -1.0 => format!("- {name}"),
-            crate::model::Expr::Number(c) => format!("{c:+} {name}"),
+            ridefmu_core::model::Expr::Number(c) if *c == 1.0 => format!("+ {name}"),
+            ridefmu_core::model::Expr::Number(c) if *c == -1.0 => format!("- {name}"),
+            ridefmu_core::model::Expr::Number(c) => format!("{c:+} {name}"),
             other => format!("+ ({})·{name}", other.display(&name_of)),
         });
     }

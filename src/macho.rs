@@ -7,7 +7,7 @@
 //! `fat-macho` or the `apple-codesign` family would bring a dependency tree each for a few
 //! dozen lines.
 
-use crate::error::{Error, Result};
+use ridefmu_core::error::{Error, Result};
 use sha2::{Digest, Sha256};
 
 pub const CPU_TYPE_X86_64: u32 = 0x0100_0007;

@@ -6,20 +6,20 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
-use ridefmu::control::Law;
-use ridefmu::error::{Error, Result};
-use ridefmu::fmu::Definition;
-use ridefmu::fmu::Edition;
-use ridefmu::model::file;
 use ridefmu::package::package;
 use ridefmu::platform::{self, Platform};
-use ridefmu::road::Tracks;
-use ridefmu::system::{Mechanics, Modes};
-use ridefmu::systems;
-use ridefmu::{fmi2, fmi3};
+use ridefmu::ssp;
+use ridefmu_core::assembly::{Mechanics, Modes};
+use ridefmu_core::control::Law;
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::file;
+use ridefmu_core::road::Tracks;
+use ridefmu_runtime::fmu::Definition;
+use ridefmu_runtime::fmu::Edition;
+use ridefmu_runtime::{fmi2, fmi3};
 
 use cli::{args, bench, compare, harmonic, modes, random, report, ride, simulate, sweep};
-use ridefmu::analysis::sweep::Sampling;
+use ridefmu_core::analysis::sweep::Sampling;
 
 #[derive(Parser)]
 #[command(version, about = "Road-vehicle ride models as exact FMI 2.0 and FMI 3.0 FMUs, and the thesis' analyses")]
@@ -444,13 +444,13 @@ fn run(command: Command) -> Result<()> {
         Command::Ride { model, road, seat, controller, common } => {
             let chosen = args::model(model.as_deref(), common.model_file.as_deref())?;
             let car = match &controller {
-                Some(name) => std::sync::Arc::new(ridefmu::control::closed_loop(&chosen.model, Law::from_name(name)?)?),
+                Some(name) => std::sync::Arc::new(ridefmu_core::control::closed_loop(&chosen.model, Law::from_name(name)?)?),
                 None => chosen.model.clone(),
             };
             let parameters = args::parameters(&car, &args::assignments(&car, &common.set)?, false)?;
             let road = road.road()?;
             let (x, y) = args::point("--seat", &seat)?;
-            let model = ridefmu::analysis::ride::with_driver(&car, x, y)?;
+            let model = ridefmu_core::analysis::ride::with_driver(&car, x, y)?;
             ride::run(&model, &parameters, &road, common.json)
         }
         Command::Sweep { model, road, seat, grid, random, lhs, designs, seed, vary, out, parquet, json, plot, model_file, set } => {
@@ -458,7 +458,7 @@ fn run(command: Command) -> Result<()> {
             let parameters = args::parameters(&chosen.model, &args::assignments(&chosen.model, &set)?, false)?;
             let road = road.road()?;
             let (x, y) = args::point("--seat", &seat)?;
-            let model = ridefmu::analysis::ride::with_driver(&chosen.model, x, y)?;
+            let model = ridefmu_core::analysis::ride::with_driver(&chosen.model, x, y)?;
             let sampling = match (grid, random, lhs) {
                 (Some(n), None, None) => Some(Sampling::Grid(n)),
                 (None, Some(n), None) => Some(Sampling::Random(n)),
@@ -575,12 +575,12 @@ fn package_units(out: &Path, files: &[PathBuf], names: &[String], platforms: &[S
     if let Some(road) = find("Road") {
         for car in packaged.iter().map(|(d, _)| d).filter(|d| d.model().is_some()) {
             for controller in [None].into_iter().chain(find("SuspensionController").map(Some)) {
-                let path = systems::write(car, road, controller, &fmus, &out.join("systems"))?;
+                let path = ssp::write(car, road, controller, &fmus, &out.join("systems"))?;
                 let size = std::fs::metadata(&path).map_err(|e| Error::io(&path, e))?.len();
                 let what = if controller.is_some() { "closed by a skyhook controller per corner" } else { "on the road" };
                 println!(
                     "{:<22} {:<32} {:>6} kB  {} {what}",
-                    systems::system_name(car.name(), controller.is_some()),
+                    ssp::system_name(car.name(), controller.is_some()),
                     path.display(),
                     size / 1024,
                     car.name()

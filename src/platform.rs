@@ -9,14 +9,14 @@
 //! symbols and kept their code (2.9 MB instead of 0.7); the DLL shrinks from 3.1 to 0.75 MB and
 //! no longer imports `bcryptprimitives.dll`, which wine 8 lacks.
 
-use crate::error::{Error, Result};
+use ridefmu_core::error::{Error, Result};
 use std::path::PathBuf;
 use std::process::Command;
 
-use crate::fmu::Edition;
 use crate::macho;
-use crate::package::Binary;
 use crate::package::library_beside_executable;
+use crate::package::{Binary, RUNTIME_LIBRARY};
+use ridefmu_runtime::fmu::Edition;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Platform {
@@ -189,7 +189,7 @@ impl Build {
         command
             .arg("rustc")
             .arg("--manifest-path")
-            .arg(self.manifest_dir.join("Cargo.toml"))
+            .arg(self.manifest_dir.join("crates/runtime/Cargo.toml"))
             .arg("--target-dir")
             .arg(&self.target_dir)
             .args(["--profile", &self.profile, "--lib", "--crate-type", "cdylib", "--target", target])
@@ -202,7 +202,7 @@ impl Build {
                 String::from_utf8_lossy(&output.stderr)
             )));
         }
-        let file = if zig { "libridefmu.dylib" } else { "ridefmu.dll" };
+        let file = if zig { format!("lib{RUNTIME_LIBRARY}.dylib") } else { format!("{RUNTIME_LIBRARY}.dll") };
         let path = self.target_dir.join(target).join(&self.profile_dir).join(file);
         std::fs::read(&path).map_err(|e| Error::io(&path, e))
     }

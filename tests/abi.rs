@@ -4,7 +4,7 @@
 use std::mem::{align_of, offset_of, size_of};
 
 use fmi_sys::fmi2 as sys;
-use ridefmu::fmi2 as ours;
+use ridefmu_runtime::fmi2 as ours;
 
 macro_rules! same_signature {
     ($($function:ident : $ty:ident),* $(,)?) => {

@@ -2,10 +2,10 @@
 //! wheelbase-filter zeros of a symmetric bicycle car, the statics of the wheel loads, and which
 //! outputs a road of waviness 2 leaves without an RMS.
 
-use ridefmu::analysis::ride::{self, GRAVITY, Ride, Rms};
-use ridefmu::analysis::weighting::{comfort, wk};
-use ridefmu::model::Model;
-use ridefmu::models;
+use ridefmu_core::analysis::ride::{self, GRAVITY, Ride, Rms};
+use ridefmu_core::analysis::weighting::{comfort, wk};
+use ridefmu_core::model::Model;
+use ridefmu_core::models;
 
 /// ISO 2631-1:1997 Table 3, Wk weighting factors at the one-third-octave band centres.
 const TABLE_3: [(f64, f64); 23] = [
@@ -68,7 +68,7 @@ fn wheelbase_filter_zeros_of_a_symmetric_bicycle_car() {
     let spec = &spec;
     let speed = 20.0;
     let l = 2.8;
-    let ride = Ride::new(spec, &p, 256e-6, speed, ridefmu::road::Tracks::Independent, (None, None)).unwrap();
+    let ride = Ride::new(spec, &p, 256e-6, speed, ridefmu_core::road::Tracks::Independent, (None, None)).unwrap();
     let output = |name: &str| spec.outputs.iter().position(|o| o.name == name).unwrap();
     let (bounce, pitch) = (output("body.a"), output("body.pitchAcc"));
     // Bounce sees (front + rear) / 2: zero where the delay l/v is half a period; pitch sees
@@ -115,7 +115,7 @@ fn static_wheel_loads_follow_the_lever_rule() {
 fn outputs_that_follow_a_road_of_waviness_two_have_no_rms() {
     let output = |model: &Model, name: &str| model.outputs.iter().position(|o| o.name == name).unwrap();
     let qc = &models::load("QuarterCar2DOF").unwrap();
-    let ride = Ride::new(qc, &qc.defaults(), 256e-6, 20.0, ridefmu::road::Tracks::Independent, (None, None)).unwrap();
+    let ride = Ride::new(qc, &qc.defaults(), 256e-6, 20.0, ridefmu_core::road::Tracks::Independent, (None, None)).unwrap();
     // The body follows the road's elevation, a random walk along a road of waviness 2; the
     // suspension's deflection does not.
     assert!(matches!(ride.rms(output(qc, "body.z"), false), Rms::Unbounded));
@@ -127,9 +127,9 @@ fn outputs_that_follow_a_road_of_waviness_two_have_no_rms() {
     let mut p = hc.defaults();
     p[hc.parameter("antiroll.stiffness").unwrap()] = 10000.0;
     let deflection = output(hc, "left.suspension.deflection");
-    let independent = Ride::new(hc, &p, 256e-6, 20.0, ridefmu::road::Tracks::Independent, (None, None)).unwrap();
+    let independent = Ride::new(hc, &p, 256e-6, 20.0, ridefmu_core::road::Tracks::Independent, (None, None)).unwrap();
     assert!(matches!(independent.rms(deflection, false), Rms::Unbounded));
-    let coherent = Ride::new(hc, &p, 256e-6, 20.0, ridefmu::road::Tracks::Identical, (None, None)).unwrap();
+    let coherent = Ride::new(hc, &p, 256e-6, 20.0, ridefmu_core::road::Tracks::Identical, (None, None)).unwrap();
     assert!(matches!(coherent.rms(deflection, false), Rms::Finite { .. }));
 }
 
@@ -140,7 +140,7 @@ fn outputs_that_follow_a_road_of_waviness_two_have_no_rms() {
 /// metric, at the defaults and at parameters scaled by factors in [0.5, 2).
 #[test]
 fn the_exact_covariance_agrees_with_quadrature() {
-    use ridefmu::road::Tracks;
+    use ridefmu_core::road::Tracks;
     let mut state: u64 = 2631;
     let mut factor = || {
         state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);

@@ -7,11 +7,11 @@ mod common;
 
 use common::Lcg;
 use nalgebra::DMatrix;
-use ridefmu::engine::Discrete;
-use ridefmu::model::Model;
-use ridefmu::models;
-use ridefmu::simulator::Simulator;
-use ridefmu::system::StateSpace;
+use ridefmu_core::assembly::StateSpace;
+use ridefmu_core::engine::Discrete;
+use ridefmu_core::model::Model;
+use ridefmu_core::models;
+use ridefmu_core::simulator::Simulator;
 
 /// Defaults scaled by random factors in [0.5, 2), physical dampers and Rayleigh damping on.
 fn random_parameters(spec: &Model, rng: &mut Lcg) -> Vec<f64> {

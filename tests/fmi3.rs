@@ -11,7 +11,7 @@ use std::ffi::CString;
 
 use common::fmi3::*;
 use common::*;
-use ridefmu::fmi3 as ours;
+use ridefmu_runtime::fmi3 as ours;
 
 macro_rules! same_signature {
     ($($function:ident : $ty:ident),* $(,)?) => {
@@ -616,14 +616,19 @@ fn model_exchange_matches_fmi2_and_sets_states_by_value_reference() {
         // Partials: the adjoint's rows are the directional derivative's columns, and both the
         // FMI 2.0 edition's numbers.
         let unknowns: Vec<u32> = (0..table(model).variables.len() as u32)
-            .filter(|&v| matches!(table(model).slots[v as usize].role, ridefmu::fmu::Role::Output(_) | ridefmu::fmu::Role::Derivative(_)))
+            .filter(|&v| {
+                matches!(
+                    table(model).slots[v as usize].role,
+                    ridefmu_runtime::fmu::Role::Output(_) | ridefmu_runtime::fmu::Role::Derivative(_)
+                )
+            })
             .collect();
         let knowns: Vec<u32> = vrs
             .iter()
             .copied()
             .chain(
                 (0..table(model).variables.len() as u32)
-                    .filter(|&v| matches!(table(model).slots[v as usize].role, ridefmu::fmu::Role::Input(_))),
+                    .filter(|&v| matches!(table(model).slots[v as usize].role, ridefmu_runtime::fmu::Role::Input(_))),
             )
             .collect();
         let (nu, nk) = (unknowns.len(), knowns.len());

@@ -7,8 +7,8 @@ mod common;
 
 use common::*;
 use nalgebra::DMatrix;
-use ridefmu::model::{Expr, Model};
-use ridefmu::system::Mechanics;
+use ridefmu_core::assembly::Mechanics;
+use ridefmu_core::model::{Expr, Model};
 
 /// A reference matrix (rows of expressions over parameter names) at parameters `p`.
 fn matrix(model: &Model, reference: &toml::Table, key: &str, p: &[f64]) -> DMatrix<f64> {
@@ -72,7 +72,7 @@ fn assembly_equals_every_models_reference_matrices() {
 
 #[test]
 fn every_unit_has_reference_data() {
-    for definition in ridefmu::fmu::Definition::shipped() {
+    for definition in ridefmu_runtime::fmu::Definition::shipped() {
         reference(definition.name());
     }
 }
@@ -80,7 +80,7 @@ fn every_unit_has_reference_data() {
 #[test]
 fn defaults_are_the_thesis_numerical_examples() {
     let expect = |model: &str, values: &[(&str, f64)]| {
-        let spec = &ridefmu::models::load(model).unwrap();
+        let spec = &ridefmu_core::models::load(model).unwrap();
         for (name, value) in values {
             assert_eq!(spec.defaults()[spec.parameter(name).unwrap()], *value, "{model} {name}");
         }

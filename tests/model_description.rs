@@ -9,9 +9,9 @@ use std::process::Command;
 
 use common::fmi3::fmu3_entry;
 use common::*;
-use ridefmu::fmi2::description::model_description;
-use ridefmu::fmi3::description::model_description as model_description3;
-use ridefmu::fmu::{Definition, RESOURCE_FILE};
+use ridefmu_runtime::fmi2::description::model_description;
+use ridefmu_runtime::fmi3::description::model_description as model_description3;
+use ridefmu_runtime::fmu::{Definition, RESOURCE_FILE};
 
 #[test]
 fn committed_model_descriptions_are_current() {

@@ -11,12 +11,12 @@ use std::process::Command;
 
 use common::*;
 use fmi_sys::fmi2 as sys;
-use ridefmu::error::Error;
-use ridefmu::fmi2::description::model_description;
-use ridefmu::fmu::{Definition, Role};
-use ridefmu::model::file;
+use ridefmu_core::error::Error;
+use ridefmu_core::model::file;
+use ridefmu_runtime::fmi2::description::model_description;
+use ridefmu_runtime::fmu::{Definition, Role};
 
-const TWO_DOF: &str = include_str!("../src/models/QuarterCar2DOF.toml");
+const TWO_DOF: &str = include_str!("../crates/core/src/models/QuarterCar2DOF.toml");
 
 /// `TWO_DOF` with one text replaced (which must be there).
 fn edit(from: &str, to: &str) -> String {
@@ -261,7 +261,7 @@ fn mutated_model_files_become_fmus_or_refusals_never_panics() {
         .into_iter()
         .map(|(_, m)| m.name)
         .map(|n| {
-            ridefmu::models::text(&n)
+            ridefmu_core::models::text(&n)
                 .map(str::to_string)
                 .unwrap_or_else(|| std::fs::read_to_string(format!("{}/examples/models/{n}.toml", env!("CARGO_MANIFEST_DIR"))).unwrap())
         })

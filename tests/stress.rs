@@ -3,8 +3,8 @@
 
 use std::sync::Arc;
 
-use ridefmu::models;
-use ridefmu::simulator::Simulator;
+use ridefmu_core::models;
+use ridefmu_core::simulator::Simulator;
 
 #[test]
 fn an_overflowing_step_is_refused_and_changes_nothing() {

@@ -4,11 +4,11 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use ridefmu::error::{Error, Result};
-use ridefmu::fmu::Definition;
-use ridefmu::model::Model;
-use ridefmu::models;
-use ridefmu::simulator::Simulator;
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::Model;
+use ridefmu_core::models;
+use ridefmu_core::simulator::Simulator;
+use ridefmu_runtime::fmu::Definition;
 
 /// The model an analysis runs: a shipped one by name, or a model file.
 pub struct Chosen {

@@ -12,19 +12,19 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use nalgebra::{DMatrix, DVector};
-use ridefmu::analysis::harmonic::{Wheel, response};
-use ridefmu::engine::Discrete;
-use ridefmu::error::Result;
-use ridefmu::fmi2::{fmi2OK, fmi2Status, fmi2ValueReference};
 use ridefmu::loader::{Fmu, Functions, Instance};
-use ridefmu::model::{InputKind, Model};
-use ridefmu::models;
-use ridefmu::simulator::Simulator;
-use ridefmu::system::StateSpace;
+use ridefmu_core::analysis::harmonic::{Wheel, response};
+use ridefmu_core::assembly::StateSpace;
+use ridefmu_core::engine::Discrete;
+use ridefmu_core::error::Result;
+use ridefmu_core::model::{InputKind, Model};
+use ridefmu_core::models;
+use ridefmu_core::simulator::Simulator;
+use ridefmu_runtime::fmi2::{fmi2OK, fmi2Status, fmi2ValueReference};
 use serde_json::{Value, json};
 
 use super::{args, sci};
-use ridefmu::fmu::RESOURCE_FILE;
+use ridefmu_runtime::fmu::RESOURCE_FILE;
 
 pub struct Options {
     pub fmu_dir: PathBuf,

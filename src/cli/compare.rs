@@ -7,11 +7,11 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use ridefmu::analysis::ride::{self, Metric, Ride, Rms};
-use ridefmu::control::{self, Law};
-use ridefmu::error::{Error, Result};
-use ridefmu::model::Model;
-use ridefmu::road::Tracks;
+use ridefmu_core::analysis::ride::{self, Metric, Ride, Rms};
+use ridefmu_core::control::{self, Law};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::Model;
+use ridefmu_core::road::Tracks;
 use serde_json::{Value, json};
 
 use super::plot::{self, Series};

@@ -8,11 +8,11 @@ use std::path::Path;
 use std::sync::Arc;
 
 use nalgebra::{Matrix3, Vector3};
-use ridefmu::analysis::harmonic::{SteadyState, Wheel, steady_state};
-use ridefmu::error::{Error, Result};
 use ridefmu::loader::{Fmu, Instance};
-use ridefmu::model::{InputKind, Model};
-use ridefmu::system::StateSpace;
+use ridefmu_core::analysis::harmonic::{SteadyState, Wheel, steady_state};
+use ridefmu_core::assembly::StateSpace;
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::{InputKind, Model};
 use serde_json::{Map, json};
 
 use super::args;

@@ -1,8 +1,8 @@
 //! `ridefmu modes`: natural frequencies, modal damping and mass-normalized mode shapes.
 
-use ridefmu::error::Result;
-use ridefmu::model::Model;
-use ridefmu::system::{Mechanics, Modes};
+use ridefmu_core::assembly::{Mechanics, Modes};
+use ridefmu_core::error::Result;
+use ridefmu_core::model::Model;
 use serde_json::json;
 
 pub fn run(model: &Model, parameters: &[f64], as_json: bool) -> Result<()> {

@@ -1,8 +1,8 @@
 //! `ridefmu random`: the thesis' §3.3 white-noise wheel forces, modal-diagonal and exact.
 
-use ridefmu::analysis::random::wheel_force_response;
-use ridefmu::error::Result;
-use ridefmu::model::Model;
+use ridefmu_core::analysis::random::wheel_force_response;
+use ridefmu_core::error::Result;
+use ridefmu_core::model::Model;
 use serde_json::{Map, json};
 
 use super::sci;

@@ -8,17 +8,17 @@ use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use ridefmu::analysis::harmonic::{Wheel, response};
-use ridefmu::analysis::random::wheel_force_response;
-use ridefmu::analysis::ride::{self, Rms};
-use ridefmu::analysis::weighting::comfort;
 use ridefmu::documentation::escape;
-use ridefmu::error::{Error, Result};
 use ridefmu::loader::{Fmu, Instance};
-use ridefmu::model::Model;
-use ridefmu::models;
-use ridefmu::road::Tracks;
-use ridefmu::system::{Mechanics, Modes, StateSpace, geometry_vector};
+use ridefmu_core::analysis::harmonic::{Wheel, response};
+use ridefmu_core::analysis::random::wheel_force_response;
+use ridefmu_core::analysis::ride::{self, Rms};
+use ridefmu_core::analysis::weighting::comfort;
+use ridefmu_core::assembly::{Mechanics, Modes, StateSpace, geometry_vector};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::Model;
+use ridefmu_core::models;
+use ridefmu_core::road::Tracks;
 
 use super::args;
 use super::harmonic::{self, Excitation};

@@ -1,12 +1,12 @@
 //! `ridefmu ride`: ride comfort and road holding on an ISO 8608 road.
 
 use super::sci;
-use ridefmu::analysis::ride::{self, Metric, RELATIVE_TOLERANCE, Ride, Rms};
-use ridefmu::analysis::weighting::comfort;
-use ridefmu::error::{Error, Result};
-use ridefmu::model::Model;
-use ridefmu::road::Tracks;
-use ridefmu::system::StateSpace;
+use ridefmu_core::analysis::ride::{self, Metric, RELATIVE_TOLERANCE, Ride, Rms};
+use ridefmu_core::analysis::weighting::comfort;
+use ridefmu_core::assembly::StateSpace;
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::Model;
+use ridefmu_core::road::Tracks;
 use serde_json::{Map, Value, json};
 
 pub struct Road {

@@ -14,14 +14,14 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use nalgebra::DMatrix;
-use ridefmu::analysis::ride::{self, static_loads};
-use ridefmu::analysis::weighting::wk_state_space;
-use ridefmu::control::{self, Law};
-use ridefmu::engine::{Discrete, LANES, panels_for};
-use ridefmu::error::{Error, Result};
 use ridefmu::loader::{Fmu, Instance};
-use ridefmu::model::{ElementKind, Model, Quantity};
-use ridefmu::systems::{controller_name, wheelbase, wiring};
+use ridefmu::ssp::{controller_name, wheelbase, wiring};
+use ridefmu_core::analysis::ride::{self, static_loads};
+use ridefmu_core::analysis::weighting::wk_state_space;
+use ridefmu_core::control::{self, Law};
+use ridefmu_core::engine::{Discrete, LANES, panels_for};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::{ElementKind, Model, Quantity};
 use serde_json::{Map, Value, json};
 
 use super::plot::{self, Panel, Series};

@@ -5,10 +5,10 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use ridefmu::analysis::ride::{Metric, Rms};
-use ridefmu::analysis::sweep::{self, Outcome, Sampling, Vary};
-use ridefmu::error::{Error, Result};
-use ridefmu::model::Model;
+use ridefmu_core::analysis::ride::{Metric, Rms};
+use ridefmu_core::analysis::sweep::{self, Outcome, Sampling, Vary};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::Model;
 use serde_json::{Map, Value, json};
 
 use super::plot;
@@ -110,7 +110,7 @@ pub fn run(model: &Model, base: &[f64], road: &Road, options: &Options) -> Resul
         _ => return Err(Error::Invalid("give one of --grid N, --random N, --lhs N (with --vary) or --designs FILE.csv".into())),
     };
     let parameters = sweep::parameter_indices(model, &names)?;
-    let gd = ridefmu::analysis::ride::road_class(&road.class)?;
+    let gd = ridefmu_core::analysis::ride::road_class(&road.class)?;
     let sweep_road = sweep::Road { gd, speed: road.speed, tracks: road.tracks, band: (road.min_frequency, road.max_frequency) };
     let bar = indicatif::ProgressBar::new(designs.len() as u64);
     bar.set_style(

@@ -9,7 +9,7 @@ use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Ty
 use parquet::file::properties::WriterProperties;
 use parquet::file::writer::SerializedFileWriter;
 use parquet::schema::types::Type;
-use ridefmu::error::{Error, Result};
+use ridefmu_core::error::{Error, Result};
 
 /// One column's cells, a cell a row.
 pub enum Cells {

@@ -10,8 +10,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use quick_xml::events::Event;
 
-use crate::error::{Error, Result};
-use crate::fmi2::{
+use ridefmu_core::error::{Error, Result};
+use ridefmu_runtime::fmi2::{
     fmi2Boolean, fmi2CallbackFunctions, fmi2CoSimulation, fmi2Component, fmi2ComponentEnvironment, fmi2False, fmi2Integer, fmi2Real,
     fmi2Status, fmi2String, fmi2True, fmi2Type, fmi2ValueReference, fmi2Warning,
 };

@@ -196,7 +196,7 @@ impl Raw3 {
     pub fn everything(&self) -> Vec<u64> {
         let table = table(self.model);
         let vrs: Vec<u32> = (0..=table.variables.len() as u32)
-            .filter(|&v| v == self.time_vr() || table.slots[v as usize].ty == ridefmu::fmu::Type::Real)
+            .filter(|&v| v == self.time_vr() || table.slots[v as usize].ty == ridefmu_runtime::fmu::Type::Real)
             .collect();
         self.get_vrs(&vrs).iter().map(|v| v.to_bits()).collect()
     }
@@ -204,7 +204,7 @@ impl Raw3 {
     pub fn outputs(&self) -> Vec<f64> {
         let table = table(self.model);
         let names: Vec<&str> =
-            table.variables.iter().filter(|v| v.causality == ridefmu::fmu::Causality::Output).map(|v| v.name.as_str()).collect();
+            table.variables.iter().filter(|v| v.causality == ridefmu_runtime::fmu::Causality::Output).map(|v| v.name.as_str()).collect();
         self.get(&names)
     }
 
@@ -297,7 +297,7 @@ pub fn fed(model: &'static str, name: &str) -> (Raw3, Box<Feed>) {
         .slots
         .iter()
         .enumerate()
-        .filter(|(_, s)| matches!(s.role, ridefmu::fmu::Role::Input(_)))
+        .filter(|(_, s)| matches!(s.role, ridefmu_runtime::fmu::Role::Input(_)))
         .map(|(v, _)| v as u32)
         .collect();
     let mut feed = Box::new(Feed {

@@ -29,7 +29,7 @@ pub fn models() -> Vec<&'static str> {
     static NAMES: OnceLock<Vec<&'static str>> = OnceLock::new();
     NAMES
         .get_or_init(|| {
-            let shipped = ridefmu::models::FILES.iter().map(|(name, _)| *name);
+            let shipped = ridefmu_core::models::FILES.iter().map(|(name, _)| *name);
             let examples = example_files().into_iter().map(|f| &*f.file_stem().unwrap().to_string_lossy().into_owned().leak());
             shipped.chain(examples).collect()
         })
@@ -37,11 +37,11 @@ pub fn models() -> Vec<&'static str> {
 }
 
 /// Every car model the suites check: the shipped ones and the examples, as (name, model).
-pub fn all_models() -> Vec<(String, ridefmu::model::Model)> {
-    let mut all: Vec<(String, ridefmu::model::Model)> = ridefmu::models::all().into_iter().map(|m| (m.name.clone(), m)).collect();
+pub fn all_models() -> Vec<(String, ridefmu_core::model::Model)> {
+    let mut all: Vec<(String, ridefmu_core::model::Model)> = ridefmu_core::models::all().into_iter().map(|m| (m.name.clone(), m)).collect();
     for path in example_files() {
         let text = std::fs::read_to_string(&path).unwrap();
-        let model = ridefmu::models::parse(&path.display().to_string(), &text).unwrap_or_else(|e| panic!("{e}"));
+        let model = ridefmu_core::models::parse(&path.display().to_string(), &text).unwrap_or_else(|e| panic!("{e}"));
         all.push((model.name.clone(), model));
     }
     all
@@ -56,17 +56,17 @@ pub fn reference(name: &str) -> toml::Table {
 }
 
 /// The table of a shipped unit, built once per test binary.
-pub fn table(model: &str) -> std::sync::Arc<ridefmu::fmu::Table> {
-    static TABLES: Mutex<Vec<std::sync::Arc<ridefmu::fmu::Table>>> = Mutex::new(Vec::new());
+pub fn table(model: &str) -> std::sync::Arc<ridefmu_runtime::fmu::Table> {
+    static TABLES: Mutex<Vec<std::sync::Arc<ridefmu_runtime::fmu::Table>>> = Mutex::new(Vec::new());
     let mut tables = TABLES.lock().unwrap();
     if let Some(t) = tables.iter().find(|t| t.name == model) {
         return t.clone();
     }
-    let t = ridefmu::fmu::Definition::find(model)
+    let t = ridefmu_runtime::fmu::Definition::find(model)
         .or_else(|| {
             let path = example_files().into_iter().find(|f| f.file_stem().is_some_and(|s| s == model))?;
             let text = std::fs::read_to_string(&path).unwrap();
-            Some(ridefmu::fmu::Definition::from_resource(&path.display().to_string(), &text).unwrap())
+            Some(ridefmu_runtime::fmu::Definition::from_resource(&path.display().to_string(), &text).unwrap())
         })
         .unwrap_or_else(|| panic!("no unit {model}"))
         .table;
@@ -249,7 +249,7 @@ pub fn mutated(valid: &[u8], rng: &mut Lcg, case: usize) -> Vec<u8> {
 /// The elevation input of a model's first road.
 pub fn first_road(model: &str) -> String {
     let table = table(model);
-    let first = table.variables.iter().find(|v| v.causality == ridefmu::fmu::Causality::Input).expect("a car has road inputs");
+    let first = table.variables.iter().find(|v| v.causality == ridefmu_runtime::fmu::Causality::Input).expect("a car has road inputs");
     assert!(first.name.ends_with("road.z"), "{model}: the first input is {}", first.name);
     first.name.clone()
 }
@@ -465,7 +465,7 @@ impl Raw {
     pub fn outputs(&self) -> Vec<f64> {
         let table = table(self.model);
         let names: Vec<&str> =
-            table.variables.iter().filter(|v| v.causality == ridefmu::fmu::Causality::Output).map(|v| v.name.as_str()).collect();
+            table.variables.iter().filter(|v| v.causality == ridefmu_runtime::fmu::Causality::Output).map(|v| v.name.as_str()).collect();
         self.get(&names)
     }
 

@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use super::{AnyUnit, Input, Known, NONE, Role, Slot, Table, Type, Unknown};
-use crate::error::{Error, Result};
+use ridefmu_core::error::{Error, Result};
 
 /// How a set reaches the unit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

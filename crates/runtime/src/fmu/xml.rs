@@ -8,7 +8,7 @@ use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 
 use super::{Causality, Initial, Start, Variability};
-use crate::si::Unit as SiUnit;
+use ridefmu_core::si::Unit as SiUnit;
 
 pub const DEFAULT_START_TIME: f64 = 0.0;
 pub const DEFAULT_STOP_TIME: f64 = 10.0;

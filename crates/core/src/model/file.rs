@@ -526,14 +526,14 @@ impl Builder<'_> {
     /// The assembled system at the defaults: finite, and its rigid-body modes noted.
     fn check_system(&self, model: &Model, file: &File) -> Result<Vec<String>> {
         let parameters = model.defaults();
-        let ss = crate::system::StateSpace::new(model, &parameters);
+        let ss = crate::assembly::StateSpace::new(model, &parameters);
         if !ss.is_finite() {
             return self.error(
                 file.name.span(),
                 "the default parameters give a system matrix that is not finite: check the geometry expressions (a division by zero?)",
             );
         }
-        let modes = crate::system::Modes::new(&crate::system::Mechanics::assemble(model, &parameters));
+        let modes = crate::assembly::Modes::new(&crate::assembly::Mechanics::assemble(model, &parameters));
         let rigid = (0..model.dof()).filter(|&r| modes.is_rigid(r)).count();
         Ok(if rigid > 0 {
             vec![format!(

@@ -20,11 +20,11 @@ use quick_xml::events::{BytesDecl, Event};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-use crate::control::{self, Law};
-use crate::error::{Error, Result};
-use crate::fmu::xml::{DEFAULT_START_TIME, DEFAULT_STOP_TIME};
-use crate::fmu::{Causality, Definition, Start, Type};
-use crate::model::Model;
+use ridefmu_core::control::{self, Law};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::Model;
+use ridefmu_runtime::fmu::xml::{DEFAULT_START_TIME, DEFAULT_STOP_TIME};
+use ridefmu_runtime::fmu::{Causality, Definition, Start, Type};
 
 /// Which road output feeds which car road input: `(road wheel, car road)` prefixes, e.g.
 /// `("front.left", "left.road")`. The road has two axles and two tracks: a car's foremost road

@@ -7,7 +7,7 @@
 //! all little-endian. Anything that is not such a blob for this very FMU — truncated,
 //! corrupted, foreign or random bytes — is refused with a reason, never half restored.
 
-use crate::error::{Error, Result};
+use ridefmu_core::error::{Error, Result};
 
 const MAGIC: &[u8; 8] = b"RIDEFMUS";
 const VERSION: u32 = 1;

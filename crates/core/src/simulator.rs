@@ -5,10 +5,10 @@ use std::sync::Arc;
 
 use nalgebra::DVector;
 
+use crate::assembly::{Mechanics, Modes, StateSpace};
 use crate::engine::{Discrete, LANES, Layout, Panels, Product, StepCache, panels_for};
 use crate::error::{Error, Result};
 use crate::model::Model;
-use crate::system::{Mechanics, Modes, StateSpace};
 
 /// `y = C x + D u`: an output that is a state (a mass's displacement or velocity) is read from
 /// it, the others are multiplied, all at once, into the cells after `z` (see [`Simulator`]):

@@ -5,10 +5,10 @@ use std::sync::Arc;
 use super::access;
 use super::state::{Reader, Writer};
 use super::{Capabilities, Causality, Initial, Known, NONE, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
-use crate::error::{Error, Result};
-use crate::model::{Bound, Model, Quantity};
-use crate::si::Unit as SiUnit;
-use crate::simulator::{Simulator, Snapshot};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::{Bound, Model, Quantity};
+use ridefmu_core::si::Unit as SiUnit;
+use ridefmu_core::simulator::{Simulator, Snapshot};
 
 /// The highest output derivative order served: exact from the state space.
 pub const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 3;

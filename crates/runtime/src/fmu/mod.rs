@@ -19,8 +19,8 @@ use std::sync::Arc;
 
 pub use catalog::Definition;
 
-use crate::error::Result;
-use crate::si::Unit as SiUnit;
+use ridefmu_core::error::Result;
+use ridefmu_core::si::Unit as SiUnit;
 
 /// The name of the file in an FMU's `resources/` folder that says what the FMU simulates (for a
 /// car, its model file); its content is part of the GUID.

@@ -31,8 +31,8 @@ use super::sequence::{
     TERMINABLE, UPDATED,
 };
 use super::*;
-use crate::error::Result;
 use crate::ffi::{In, Out, text, texts};
+use ridefmu_core::error::Result;
 
 /// The instance behind a handle; `None` for NULL.
 fn instance_of<'a>(c: fmi3Instance) -> Option<&'a mut Instance> {

@@ -28,9 +28,9 @@ use super::{
     fmi2Integer, fmi2LastSuccessfulTime, fmi2OK, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Terminated, fmi2Type,
     fmi2ValueReference,
 };
-use crate::error::{Error, Result};
 use crate::ffi::{In, Out, text, texts};
 use crate::fmu::logger::Category;
+use ridefmu_core::error::{Error, Result};
 
 /// The instance behind a component; `None` for NULL.
 fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {

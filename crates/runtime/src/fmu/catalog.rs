@@ -7,9 +7,9 @@ use super::car::{self, Car};
 use super::controller::{self, Controller};
 use super::road::{self, Road};
 use super::{AnyUnit, Table};
-use crate::error::{Error, Result};
-use crate::model::Model;
-use crate::models;
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::Model;
+use ridefmu_core::models;
 
 /// An FMU's definition: its table and how to make running instances of it.
 #[derive(Clone)]

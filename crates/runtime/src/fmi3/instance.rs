@@ -7,11 +7,11 @@ use std::path::Path;
 use super::logger::{Callback, Fmi3Sink, Logger};
 use super::sequence::{Allowed, State};
 use super::{TIME, TYPE_NAMES, fmi3Error, fmi3Fatal, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3ValueReference};
-use crate::error::{Error, Result};
 use crate::fmu::access::{Access, Settable};
 use crate::fmu::logger::{ALL_CATEGORIES, Category, Sink, c_text};
 use crate::fmu::saved::{Registry, Saved};
 use crate::fmu::{Causality, Interface, RESOURCE_FILE, Role, Slot, Table, Type, Variability, resources};
+use ridefmu_core::error::{Error, Result};
 
 pub type IntermediateUpdate = unsafe extern "C" fn(fmi3InstanceEnvironment, f64, bool, bool, bool, bool, *mut bool, *mut f64);
 

@@ -1,6 +1,6 @@
 //! The road unit: the road elevation and its time derivative under the four wheels of a car
 //! driving at `vehicle.speed` (interface in `shared/spec/fmu-interface.md`, section "Road").
-//! The profile itself is [`crate::road`]; this module is its variable table and running unit.
+//! The profile itself is [`ridefmu_core::road`]; this module is its variable table and running unit.
 //!
 //! The distance driven is the unit's one continuous state (`der(distance) = vehicle.speed`), so
 //! the unit runs in Model Exchange too. Its parameters are fixed: the profile is built once, at
@@ -12,13 +12,13 @@ use std::sync::Arc;
 
 use super::state::{Reader, Writer};
 use super::{Capabilities, Causality, Initial, Known, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
-use crate::analysis::ride::ROAD_CLASSES;
-use crate::error::{Error, Result};
-use crate::model::Bound;
-use crate::road::iso8608::{Spectrum, Synthesis};
-use crate::road::measured::Measured;
-use crate::road::{Point, Profile, Side, Tracks};
-use crate::si::Unit as SiUnit;
+use ridefmu_core::analysis::ride::ROAD_CLASSES;
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::Bound;
+use ridefmu_core::road::iso8608::{Spectrum, Synthesis};
+use ridefmu_core::road::measured::Measured;
+use ridefmu_core::road::{Point, Profile, Side, Tracks};
+use ridefmu_core::si::Unit as SiUnit;
 
 /// What the road unit's resource file says.
 pub const RESOURCE: &str = "# The road unit of ridefmu: elevation and vertical velocity under four wheels.\nunit = \"Road\"\n";

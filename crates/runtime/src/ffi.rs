@@ -13,7 +13,7 @@
 use std::borrow::Cow;
 use std::ffi::{CStr, c_char};
 
-use crate::error::{Error, Result};
+use ridefmu_core::error::{Error, Result};
 
 /// An input array or value argument of a C API.
 #[derive(Clone, Copy)]

@@ -1,4 +1,4 @@
-//! The suspension controller unit: one corner's control law ([`crate::control`]) as an FMU
+//! The suspension controller unit: one corner's control law ([`ridefmu_core::control`]) as an FMU
 //! (interface in `shared/spec/fmu-interface.md`, section "SuspensionController"). It has no
 //! state: its outputs are functions of the inputs now, so it steps by keeping the time and
 //! follows the inputs' slopes for the output derivatives.
@@ -7,9 +7,9 @@ use std::sync::Arc;
 
 use super::state::{Reader, Writer};
 use super::{Capabilities, Causality, Initial, Known, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
-use crate::control::{self, Command, Gains, Law, Measured};
-use crate::error::{Error, Result};
-use crate::si::Unit as SiUnit;
+use ridefmu_core::control::{self, Command, Gains, Law, Measured};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::si::Unit as SiUnit;
 
 /// What the controller unit's resource file says.
 pub const RESOURCE: &str =

@@ -9,11 +9,11 @@ use super::{
     fmi2CallbackFunctions, fmi2CoSimulation, fmi2Error, fmi2Fatal, fmi2Integer, fmi2ModelExchange, fmi2OK, fmi2Status, fmi2Type,
     fmi2ValueReference,
 };
-use crate::error::{Error, Result};
 use crate::fmu::access::{Access, Settable};
 use crate::fmu::logger::{ALL_CATEGORIES, Category};
 use crate::fmu::saved::{Registry, Saved};
 use crate::fmu::{Causality, RESOURCE_FILE, Role, Slot, Type, Variability, resources};
+use ridefmu_core::error::{Error, Result};
 
 /// FMI 2.0's names of the value types.
 const TYPE_NAMES: [&str; 3] = ["Real", "Integer", "String"];

@@ -4,10 +4,10 @@
 
 use nalgebra::DMatrix;
 
+use crate::assembly::{Mechanics, Modes, StateSpace, element_values};
 use crate::error::{Error, Result};
 use crate::lyapunov;
 use crate::model::Model;
-use crate::system::{Mechanics, Modes, StateSpace, element_values};
 
 /// Mean square of one coordinate; `None` where it has none: a coordinate that moves with a
 /// rigid-body mode wanders off as a random walk.

@@ -7,7 +7,7 @@ use std::ffi::c_void;
 pub use super::Edition;
 use super::state::{self, Writer};
 use super::{AnyUnit, Interface};
-use crate::error::{Error, Result};
+use ridefmu_core::error::{Error, Result};
 
 /// The calling-sequence state of one FMI layer, as an FMU state records it.
 pub trait Sequence: Copy {

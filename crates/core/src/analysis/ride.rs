@@ -18,11 +18,11 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use super::quadrature::{self, Integral};
 use super::weighting;
+use crate::assembly::{Mechanics, Modes, StateSpace, element_values};
 use crate::error::{Error, Result};
 use crate::lyapunov::{self, Sylvester};
 use crate::model::{ElementKind, Expr, InputKind, Model, Motion, Point, Quantity};
 use crate::road::{Tracks, coherence};
-use crate::system::{Mechanics, Modes, StateSpace, element_values};
 
 /// Standard gravity, m/s².
 pub const GRAVITY: f64 = 9.80665;

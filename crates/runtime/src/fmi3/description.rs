@@ -10,7 +10,7 @@ use crate::fmu::xml::{
     XmlWriter, causality, document, flag, initial, start, variability, write_categories, write_default_experiment, write_units,
 };
 use crate::fmu::{Causality, Definition, Role, Type, Variability, Variable};
-use crate::si::Unit as SiUnit;
+use ridefmu_core::si::Unit as SiUnit;
 
 /// What `recommendedIntermediateInputSmoothness` says: the exact step takes inputs that are
 /// linear between the communication point and the intermediate update at the step's end, so

@@ -3,9 +3,9 @@
 
 use nalgebra::{Complex, DMatrix, DVector};
 
+use crate::assembly::StateSpace;
 use crate::error::{Error, Result};
 use crate::model::{InputKind, Model};
-use crate::system::StateSpace;
 
 /// Amplitude and phase (rad, relative to `Y sin ω t`) of one output.
 #[derive(Clone, Copy, Debug)]
