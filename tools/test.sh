@@ -1,12 +1,29 @@
 #!/usr/bin/env bash
-# The whole test suite, Rust and Python, on a fresh machine. It installs what it needs:
-# Debian's libclang-dev (bindgen, for the fmi crate), libtbb12 (for ecospy), valgrind and wine
-# (to run the win64 binaries); the cross-build tools (tools/install-cross.sh); a wine prefix
-# with a Windows CPython and fmpy (tools/wine-prefix.sh, tools/wine-python.sh); a Python venv
-# with fmpy, scipy and the other importers; and fmi-sim from crates.io. Then it builds every
-# FMU into fmu/ (FMI 3.0 editions into fmu/fmi3/) and runs both suites against the packaged FMUs.
+# The whole test suite, Rust and Python, on a fresh machine. A fast tier comes first and needs
+# nothing installed, so a broken commit fails in a minute or two instead of after the installs:
+# rustfmt, clippy on the libraries and binaries (the function-length limit of clippy.toml as an
+# error), the file-length limit (tools/check-layout.sh) and the core crate's tests. Then it
+# installs what the rest needs: Debian's libclang-dev (bindgen, for the fmi crate the Rust
+# tests use), libtbb12 (for ecospy), valgrind and wine (to run the win64 binaries); the
+# cross-build tools (tools/install-cross.sh); a wine prefix with a Windows CPython and fmpy
+# (tools/wine-prefix.sh, tools/wine-python.sh); a Python venv with fmpy, scipy and the other
+# importers; and fmi-sim from crates.io. Then it builds every FMU into fmu/ (FMI 3.0 editions
+# into fmu/fmi3/) and runs both suites against the packaged FMUs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+# -D warnings makes the too_many_lines warning an error; the release profile lets the later
+# builds reuse what clippy and the core tests compiled.
+lints=(-D warnings -W clippy::too_many_lines)
+
+echo "== fast tier: rustfmt, clippy (libraries and binaries), file lengths, core tests"
+cargo fmt --version >/dev/null 2>&1 || rustup component add rustfmt
+cargo clippy --version >/dev/null 2>&1 || rustup component add clippy
+cargo fmt --check
+# Without the dev-dependencies: fmi-sys runs bindgen, which needs libclang, installed below.
+cargo clippy --release --workspace --lib --bins -- "${lints[@]}"
+tools/check-layout.sh
+cargo test --release -p ridefmu-core
 
 missing=()
 for package in libclang-dev libtbb12 valgrind; do
@@ -37,17 +54,14 @@ if [ ! -x target/tools/bin/fmi-sim ]; then
     cargo install --quiet --locked --root target/tools fmi-sim --version 0.7.0
 fi
 
-echo "== rustfmt and clippy"
-cargo fmt --version >/dev/null 2>&1 || rustup component add rustfmt
-cargo clippy --version >/dev/null 2>&1 || rustup component add clippy
-cargo fmt --check
-cargo clippy --release --all-targets -- -D warnings
+echo "== clippy on every target (tests, benches, examples)"
+cargo clippy --release --workspace --all-targets -- "${lints[@]}"
 
 echo "== building the FMUs"
 cargo run --release
 
-echo "== Rust tests"
-cargo test --release
+echo "== Rust tests (the core crate's ran in the fast tier)"
+cargo test --release --workspace --exclude ridefmu-core
 
 echo "== Python tests"
 RIDEFMU_FMU_DIR="$PWD/fmu" RIDEFMU_FMI_SIM="$PWD/target/tools/bin/fmi-sim" \

@@ -11,8 +11,11 @@ use std::process::Command;
 use std::sync::Arc;
 use std::time::Instant;
 
+use clap::Args;
 use nalgebra::{DMatrix, DVector};
+use ridefmu::args;
 use ridefmu::loader::{Fmu, Functions, Instance};
+use ridefmu::output::sci;
 use ridefmu_core::analysis::harmonic::{Wheel, response};
 use ridefmu_core::assembly::StateSpace;
 use ridefmu_core::engine::Discrete;
@@ -21,23 +24,40 @@ use ridefmu_core::model::{InputKind, Model};
 use ridefmu_core::models;
 use ridefmu_core::simulator::Simulator;
 use ridefmu_runtime::fmi2::{fmi2OK, fmi2Status, fmi2ValueReference};
+use ridefmu_runtime::fmu::RESOURCE_FILE;
 use serde_json::{Value, json};
 
-use super::{args, sci};
-use ridefmu_runtime::fmu::RESOURCE_FILE;
+#[derive(Args)]
+pub struct BenchArgs {
+    #[arg(long, default_value = "fmu")]
+    fmu_dir: PathBuf,
+    #[arg(long, default_value = "bench.json")]
+    out: PathBuf,
+    /// Python with fmpy, for the fmpy timings.
+    #[arg(long, default_value = ".venv/bin/python")]
+    python: PathBuf,
+    /// Few, short repetitions: checks that the benchmark runs, measures nothing reliable.
+    #[arg(long)]
+    quick: bool,
+    /// Runs of the cycle benchmark (medians and spreads are over these).
+    #[arg(long, default_value_t = 21)]
+    repetitions: usize,
+    /// A model file whose FMU (packaged into --fmu-dir) is timed too; repeatable.
+    #[arg(long = "model")]
+    models: Vec<PathBuf>,
+    /// Only the cycle benchmark (section 1).
+    #[arg(long)]
+    cycle_only: bool,
+}
 
-pub struct Options {
-    pub fmu_dir: PathBuf,
-    pub out: PathBuf,
-    pub python: PathBuf,
-    /// Fewer and shorter repetitions, to check that the benchmark runs.
-    pub quick: bool,
-    /// Runs of the cycle benchmark (the median and spread are over these).
-    pub repetitions: usize,
-    /// Model files whose FMUs (in `fmu_dir`) are timed after the shipped ones.
-    pub models: Vec<PathBuf>,
-    /// Only the cycle benchmark.
-    pub cycle_only: bool,
+/// What section 1 measured, per model: the cycle rows, and what sections 3 and 4 need.
+#[derive(Default)]
+struct Cycles {
+    rows: Vec<Value>,
+    /// Model, retuning cost, plain cycle cost (ns).
+    retunes: Vec<(String, Stats, f64)>,
+    /// Model, fmpy wall time, plain cycle cost (ns), stop time (s).
+    fmpy: Vec<(String, Result<f64>, f64, f64)>,
 }
 
 /// Median and spread of repeated measurements.
@@ -472,103 +492,133 @@ fn machine() -> Value {
     })
 }
 
-pub fn run(options: &Options) -> Result<()> {
-    let (repetitions, iterations) = if options.quick { (3, 2_000) } else { (options.repetitions, 200_000) };
-    let machine = machine();
-    println!("machine: {} ({} cores)", machine["cpu"].as_str().unwrap_or("unknown CPU"), machine["cores"]);
-    println!("\n1. Step cycle through the C ABI (fmi2SetReal all inputs, fmi2DoStep, fmi2GetReal all outputs) against the floor,");
-    println!("   the same recursion as a fixed-size kernel with the FMU's matrices, plus 3 bare calls into the library; ns per cycle,");
-    println!("   median [p10-p90] of {repetitions} runs of {iterations} cycles; ratio = cycle / (floor + 3 bare calls), per run");
-    println!(
-        "{:<16} {:>6} {:>7} {:>20} {:>20} {:>6} {:>9} {:>18} {:>9}",
-        "model", "states", "outputs", "cycle", "floor", "bare", "floor+3", "ratio", "deviation"
-    );
-    let mut names: Vec<String> = models::FILES.iter().map(|(name, _)| name.to_string()).collect();
-    for file in &options.models {
-        names.push(args::model(None, Some(file))?.model.name.clone());
+impl BenchArgs {
+    pub fn run(self) -> Result<()> {
+        let (repetitions, iterations) = if self.quick { (3, 2_000) } else { (self.repetitions, 200_000) };
+        let machine = machine();
+        println!("machine: {} ({} cores)", machine["cpu"].as_str().unwrap_or("unknown CPU"), machine["cores"]);
+        let cycles = self.cycles(repetitions, iterations)?;
+        if self.cycle_only {
+            return self.write(json!({"machine": machine, "repetitions": repetitions, "iterations": iterations, "cycles": cycles.rows}));
+        }
+        let report = json!({
+            "machine": machine,
+            "repetitions": repetitions,
+            "iterations": iterations,
+            "cycles": cycles.rows,
+            "accuracy": self.accuracy_section(),
+            "retune": retune_section(&cycles.retunes),
+            "fmpy": fmpy_section(&cycles.fmpy),
+        });
+        self.write(report)
     }
-    let mut cycles = Vec::new();
-    let mut retunes = Vec::new();
-    let mut fmpy = Vec::new();
-    for name in names {
-        let path = options.fmu_dir.join(format!("{name}.fmu"));
-        let fmu = Fmu::open(&path)?;
-        // The model the FMU itself carries, so the floor has its matrices.
-        let model = Arc::new(models::parse(RESOURCE_FILE, &fmu.resource(RESOURCE_FILE)?)?);
-        let model = &model;
-        let Some(cycle) = cycle_and_floor(&fmu, model, repetitions, iterations).transpose()? else {
-            let (n, m, p) = (model.states.len(), model.inputs.len(), model.outputs.len());
-            println!("{name:<16} no fixed-size floor for {n} states, {m} inputs, {p} outputs");
-            continue;
-        };
-        let ratios: Vec<f64> = cycle.fmu.iter().zip(&cycle.floor).zip(&cycle.bare).map(|((c, f), b)| c / (f + 3.0 * b)).collect();
-        let (fmu_ns, floor, bare, ratio) = (Stats::of(cycle.fmu), Stats::of(cycle.floor), Stats::of(cycle.bare), Stats::of(ratios));
-        let outputs = model.outputs.len();
+
+    /// Section 1, and the retuning and fmpy measurements of each model for sections 3 and 4.
+    fn cycles(&self, repetitions: usize, iterations: usize) -> Result<Cycles> {
+        println!("\n1. Step cycle through the C ABI (fmi2SetReal all inputs, fmi2DoStep, fmi2GetReal all outputs) against the floor,");
+        println!("   the same recursion as a fixed-size kernel with the FMU's matrices, plus 3 bare calls into the library; ns per cycle,");
+        println!("   median [p10-p90] of {repetitions} runs of {iterations} cycles; ratio = cycle / (floor + 3 bare calls), per run");
         println!(
-            "{:<16} {:>6} {:>7} {:>6.1} [{:>5.1}-{:>5.1}] {:>6.1} [{:>5.1}-{:>5.1}] {:>6.1} {:>9.1} {:>5.2} [{:>4.2}-{:>4.2}] {:>9.1e}",
-            model.name,
-            model.states.len(),
-            outputs,
-            fmu_ns.median,
-            fmu_ns.low,
-            fmu_ns.high,
-            floor.median,
-            floor.low,
-            floor.high,
-            bare.median,
-            floor.median + 3.0 * bare.median,
-            ratio.median,
-            ratio.low,
-            ratio.high,
-            cycle.deviation,
+            "{:<16} {:>6} {:>7} {:>20} {:>20} {:>6} {:>9} {:>18} {:>9}",
+            "model", "states", "outputs", "cycle", "floor", "bare", "floor+3", "ratio", "deviation"
         );
-        cycles.push(json!({
-            "model": model.name, "states": model.states.len(), "inputs": model.inputs.len(), "outputs": outputs,
-            "cycle_ns": fmu_ns.json(), "floor_ns": floor.json(), "bare_call_ns": bare.json(), "ratio": ratio.json(),
-            "floor_deviation": cycle.deviation,
-        }));
-        if options.cycle_only {
-            continue;
+        let mut names: Vec<String> = models::FILES.iter().map(|(name, _)| name.to_string()).collect();
+        for file in &self.models {
+            names.push(args::model(None, Some(file))?.model.name.clone());
         }
-        let retune = retune_cost(&fmu, model, repetitions, iterations / 20)?;
-        retunes.push((model.name.clone(), retune, fmu_ns.median));
-        let stop = if options.quick { 1.0 } else { 100.0 };
-        fmpy.push((model.name.clone(), fmpy_run(&options.python, &path, stop), fmu_ns.median, stop));
-    }
-    if options.cycle_only {
-        return write(options, json!({"machine": machine, "repetitions": repetitions, "iterations": iterations, "cycles": cycles}));
-    }
-
-    println!("\n2. Price of accuracy: harmonic road (L = 6 m, 50 km/h), state at t = 2 s against the analytic solution;");
-    println!("   every method gets the input as a master passes it: values and slopes at the communication points");
-    let mut accuracy_rows = Vec::new();
-    for name in ["QuarterCar2DOF", "HalfCar"] {
-        let model = Arc::new(models::load(name).expect("a shipped model"));
-        for row in accuracy(&model, options.quick) {
-            let errors: Vec<String> = row["errors"]
-                .as_array()
-                .expect("errors")
-                .iter()
-                .map(|e| format!("{}:{}", e["steps"], sci(e["relative_error"].as_f64().unwrap_or(f64::NAN), 1)))
-                .collect();
-            let reached = match &row["to_1e-6"] {
-                Value::Null => "not reached".to_string(),
-                r => format!(
-                    "{} steps (h = {}), {} s",
-                    r["steps"],
-                    sci(r["h"].as_f64().unwrap_or(0.0), 2),
-                    sci(r["seconds"].as_f64().unwrap_or(0.0), 2)
-                ),
+        let mut cycles = Cycles::default();
+        for name in names {
+            let path = self.fmu_dir.join(format!("{name}.fmu"));
+            let fmu = Fmu::open(&path)?;
+            // The model the FMU itself carries, so the floor has its matrices.
+            let model = Arc::new(models::parse(RESOURCE_FILE, &fmu.resource(RESOURCE_FILE)?)?);
+            let model = &model;
+            let Some(cycle) = cycle_and_floor(&fmu, model, repetitions, iterations).transpose()? else {
+                let (n, m, p) = (model.states.len(), model.inputs.len(), model.outputs.len());
+                println!("{name:<16} no fixed-size floor for {n} states, {m} inputs, {p} outputs");
+                continue;
             };
-            println!("{:<16} {:<26} to 1e-6: {reached}", name, row["method"].as_str().unwrap_or(""));
-            println!("{:<16} {:<26} steps:error {}", "", "", errors.join(" "));
-            accuracy_rows.push(row);
+            let ratios: Vec<f64> = cycle.fmu.iter().zip(&cycle.floor).zip(&cycle.bare).map(|((c, f), b)| c / (f + 3.0 * b)).collect();
+            let (fmu_ns, floor, bare, ratio) = (Stats::of(cycle.fmu), Stats::of(cycle.floor), Stats::of(cycle.bare), Stats::of(ratios));
+            let outputs = model.outputs.len();
+            println!(
+                "{:<16} {:>6} {:>7} {:>6.1} [{:>5.1}-{:>5.1}] {:>6.1} [{:>5.1}-{:>5.1}] {:>6.1} {:>9.1} {:>5.2} [{:>4.2}-{:>4.2}] {:>9.1e}",
+                model.name,
+                model.states.len(),
+                outputs,
+                fmu_ns.median,
+                fmu_ns.low,
+                fmu_ns.high,
+                floor.median,
+                floor.low,
+                floor.high,
+                bare.median,
+                floor.median + 3.0 * bare.median,
+                ratio.median,
+                ratio.low,
+                ratio.high,
+                cycle.deviation,
+            );
+            cycles.rows.push(json!({
+                "model": model.name, "states": model.states.len(), "inputs": model.inputs.len(), "outputs": outputs,
+                "cycle_ns": fmu_ns.json(), "floor_ns": floor.json(), "bare_call_ns": bare.json(), "ratio": ratio.json(),
+                "floor_deviation": cycle.deviation,
+            }));
+            if self.cycle_only {
+                continue;
+            }
+            let retune = retune_cost(&fmu, model, repetitions, iterations / 20)?;
+            cycles.retunes.push((model.name.clone(), retune, fmu_ns.median));
+            let stop = if self.quick { 1.0 } else { 100.0 };
+            cycles.fmpy.push((model.name.clone(), fmpy_run(&self.python, &path, stop), fmu_ns.median, stop));
         }
+        Ok(cycles)
     }
 
+    /// Section 2: the price of accuracy.
+    fn accuracy_section(&self) -> Vec<Value> {
+        println!("\n2. Price of accuracy: harmonic road (L = 6 m, 50 km/h), state at t = 2 s against the analytic solution;");
+        println!("   every method gets the input as a master passes it: values and slopes at the communication points");
+        let mut rows = Vec::new();
+        for name in ["QuarterCar2DOF", "HalfCar"] {
+            let model = Arc::new(models::load(name).expect("a shipped model"));
+            for row in accuracy(&model, self.quick) {
+                let errors: Vec<String> = row["errors"]
+                    .as_array()
+                    .expect("errors")
+                    .iter()
+                    .map(|e| format!("{}:{}", e["steps"], sci(e["relative_error"].as_f64().unwrap_or(f64::NAN), 1)))
+                    .collect();
+                let reached = match &row["to_1e-6"] {
+                    Value::Null => "not reached".to_string(),
+                    r => format!(
+                        "{} steps (h = {}), {} s",
+                        r["steps"],
+                        sci(r["h"].as_f64().unwrap_or(0.0), 2),
+                        sci(r["seconds"].as_f64().unwrap_or(0.0), 2)
+                    ),
+                };
+                println!("{:<16} {:<26} to 1e-6: {reached}", name, row["method"].as_str().unwrap_or(""));
+                println!("{:<16} {:<26} steps:error {}", "", "", errors.join(" "));
+                rows.push(row);
+            }
+        }
+        rows
+    }
+
+    fn write(&self, report: Value) -> Result<()> {
+        std::fs::write(&self.out, serde_json::to_string_pretty(&report).expect("JSON"))
+            .map_err(|e| format!("cannot write {}: {e}", self.out.display()))?;
+        println!("\n{}", self.out.display());
+        Ok(())
+    }
+}
+
+/// Section 3: what retuning costs.
+fn retune_section(retunes: &[(String, Stats, f64)]) -> Vec<Value> {
     println!("\n3. Retuning: fmi2SetReal of a damping plus fmi2DoStep (new Φ, Γ, S by the matrix exponential), ns per cycle");
-    let mut retune_rows = Vec::new();
-    for (name, retune, cycle) in &retunes {
+    let mut rows = Vec::new();
+    for (name, retune, cycle) in retunes {
         println!(
             "{:<16} {:>10.0} [{:.0}-{:.0}]  ({:.0} times a plain cycle)",
             name,
@@ -577,42 +627,30 @@ pub fn run(options: &Options) -> Result<()> {
             retune.high,
             retune.median / cycle
         );
-        retune_rows.push(json!({"model": name, "retune_ns": retune.json()}));
+        rows.push(json!({"model": name, "retune_ns": retune.json()}));
     }
+    rows
+}
 
+/// Section 4: where an fmpy run's time goes.
+fn fmpy_section(fmpy: &[(String, Result<f64>, f64, f64)]) -> Vec<Value> {
     println!(
         "\n4. fmpy.simulate_fmu, {} s at h = 1 ms: wall time and the share spent inside the FMU (cycle cost × steps)",
         fmpy.first().map_or(0.0, |f| f.3)
     );
-    let mut fmpy_rows = Vec::new();
-    for (name, wall, cycle, stop) in &fmpy {
+    let mut rows = Vec::new();
+    for (name, wall, cycle, stop) in fmpy {
         let inside = cycle * 1e-9 * stop / 0.001;
         match wall {
             Ok(wall) => {
                 println!("{:<16} {:>8.3} s wall, {:>8.4} s in the FMU ({:.2} %)", name, wall, inside, 100.0 * inside / wall);
-                fmpy_rows.push(json!({"model": name, "stop_time": stop, "wall_s": wall, "inside_fmu_s": inside, "share": inside / wall}));
+                rows.push(json!({"model": name, "stop_time": stop, "wall_s": wall, "inside_fmu_s": inside, "share": inside / wall}));
             }
             Err(e) => {
                 println!("{name:<16} skipped: {e}");
-                fmpy_rows.push(json!({"model": name, "skipped": e.to_string()}));
+                rows.push(json!({"model": name, "skipped": e.to_string()}));
             }
         }
     }
-    let report = json!({
-        "machine": machine,
-        "repetitions": repetitions,
-        "iterations": iterations,
-        "cycles": cycles,
-        "accuracy": accuracy_rows,
-        "retune": retune_rows,
-        "fmpy": fmpy_rows,
-    });
-    write(options, report)
-}
-
-fn write(options: &Options, report: Value) -> Result<()> {
-    std::fs::write(&options.out, serde_json::to_string_pretty(&report).expect("JSON"))
-        .map_err(|e| format!("cannot write {}: {e}", options.out.display()))?;
-    println!("\n{}", options.out.display());
-    Ok(())
+    rows
 }

@@ -4,10 +4,14 @@
 //! semi-active laws are co-simulated by `simulate` on a long road of the same class and band.
 //! A carpet over the skyhook gain and the passive damping shows the trade-off surface.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use ridefmu_core::analysis::ride::{self, Metric, Ride, Rms};
+use clap::Args;
+use ridefmu::args;
+use ridefmu::master;
+use ridefmu::output::{sci, write_atomically};
+use ridefmu_core::analysis::ride::{self, ISO_8608_BAND, Metric, Ride, Rms};
 use ridefmu_core::control::{self, Law};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::Model;
@@ -15,10 +19,52 @@ use ridefmu_core::road::Tracks;
 use serde_json::{Value, json};
 
 use super::plot::{self, Series};
-use super::report::{ROAD_BAND, write_atomically};
-use super::{args, sci, simulate};
+use super::shared::SpeedArg;
 
-pub struct Options {
+#[derive(Args)]
+#[command(mut_arg("speed", |a| a.default_value("50km/h")))]
+pub struct CompareArgs {
+    /// A shipped car model's name.
+    model: String,
+    /// ISO 8608 road class, A to H.
+    #[arg(long, default_value = "C")]
+    road_class: String,
+    #[command(flatten)]
+    speed: SpeedArg,
+    /// Co-simulated time of each semi-active run in s (after 10 s to settle).
+    #[arg(long, default_value_t = 300.0)]
+    duration: f64,
+    /// Draw the carpet (Wk body acceleration against tire load) as an SVG figure.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+    /// Folder with the packaged FMUs.
+    #[arg(long, default_value = "fmu")]
+    fmu_dir: PathBuf,
+    /// Set a car parameter or a controller one as controller.NAME (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Print machine-readable JSON on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+impl CompareArgs {
+    pub fn run(self) -> Result<()> {
+        let chosen = args::model(Some(&self.model), None)?;
+        let options = Options {
+            road_class: self.road_class,
+            speed: self.speed.value()?,
+            duration: args::positive("--duration", self.duration)?,
+            sets: self.set,
+            fmu_dir: self.fmu_dir,
+            plot: self.plot,
+            json: self.json,
+        };
+        run(&chosen.model, &options)
+    }
+}
+
+struct Options {
     pub road_class: String,
     pub speed: f64,
     /// Co-simulated time of each semi-active run, s (after 10 s left to settle).
@@ -63,7 +109,7 @@ fn exact(model: &Model, sets: &[(String, f64)], law: Option<Law>, options: &Opti
     });
     let parameters = args::parameters(&car, sets, false)?;
     let gd = ride::road_class(&options.road_class)?;
-    let band = (Some(options.speed * ROAD_BAND.0), Some(options.speed * ROAD_BAND.1));
+    let band = (Some(options.speed * ISO_8608_BAND.0), Some(options.speed * ISO_8608_BAND.1));
     let ride = Ride::new(&car, &parameters, gd, options.speed, Tracks::Isotropic { width: 1.45 }, band)?;
     Ok(exact_values(&ride::metrics(&car, &parameters, &ride)))
 }
@@ -74,28 +120,16 @@ fn simulated(model: &Arc<Model>, law: Law, options: &Options) -> Result<[f64; 4]
     let mut sets: Vec<String> =
         model.elements.iter().filter(|e| e.kind.has_actuator() && e.damping.is_some()).map(|e| format!("{}.damping=0", e.name)).collect();
     sets.extend(options.sets.iter().cloned());
-    let run = simulate::execute(
-        model,
-        &simulate::Options {
-            road: format!("iso8608:{}", options.road_class),
-            speed: options.speed,
-            duration: options.duration + SETTLE,
-            step: None,
-            settle: SETTLE,
-            sets,
-            out: None,
-            plot: None,
-            outputs: Vec::new(),
-            fmu_dir: options.fmu_dir.clone(),
-            car_fmu: None,
-            json: false,
-            controller: Some(law),
-        },
-    )?;
+    let mut run_options =
+        master::Options::new(format!("iso8608:{}", options.road_class), options.speed, options.duration + SETTLE, options.fmu_dir.clone());
+    run_options.settle = SETTLE;
+    run_options.sets = sets;
+    run_options.controller = Some(law);
+    let run = master::run(model, &run_options)?;
     if run.stopped {
         return Err(Error::Invalid("interrupted: no comparison".into()));
     }
-    let summary = run.summary();
+    let summary = run.summary_json();
     let map = summary.as_object().expect("a summary object");
     let all = || map.iter().map(|(n, v)| (n.clone(), v["rms"].as_f64().unwrap_or(f64::NAN)));
     Ok([
@@ -106,7 +140,11 @@ fn simulated(model: &Arc<Model>, law: Law, options: &Options) -> Result<[f64; 4]
     ])
 }
 
-pub fn run(model: &Arc<Model>, options: &Options) -> Result<()> {
+/// Wk body acceleration against tire load over skyhook gain and passive damping: a line per
+/// gain of `(damping, Wk body.a, tire load)`.
+type Carpet = Vec<(f64, Vec<(f64, f64, f64)>)>;
+
+fn run(model: &Arc<Model>, options: &Options) -> Result<()> {
     // The car's own parameters go to every row; controller.* to the laws that have them.
     let (car_sets, controller_sets): (Vec<String>, Vec<String>) =
         options.sets.iter().cloned().partition(|s| !s.trim_start().starts_with("controller."));
@@ -133,14 +171,26 @@ pub fn run(model: &Arc<Model>, options: &Options) -> Result<()> {
     for law in [Law::SemiSkyhook, Law::AccelerationDriven] {
         rows.push(Row { label: law.name().into(), method: "simulated", values: simulated(model, law, options)? });
     }
-    // The carpet: Wk body acceleration against tire load over skyhook gain and passive damping.
+    let carpet = carpet(model, &car_assignments, options)?;
+    if let Some(path) = &options.plot {
+        plot_carpet(model, options, &carpet, path)?;
+    }
+    if options.json {
+        print_json(model, options, &rows, &carpet);
+    } else {
+        print_table(model, options, &rows);
+    }
+    Ok(())
+}
+
+fn carpet(model: &Model, car_assignments: &[(String, f64)], options: &Options) -> Result<Carpet> {
     let dampers: Vec<String> =
         model.elements.iter().filter(|e| e.kind.has_actuator() && e.damping.is_some()).map(|e| format!("{}.damping", e.name)).collect();
     let mut carpet = Vec::new();
     for &c_sky in &SKYHOOK_GAINS {
         let mut line = Vec::new();
         for &c in &PASSIVE_DAMPINGS {
-            let mut sets = car_assignments.clone();
+            let mut sets = car_assignments.to_vec();
             sets.extend(dampers.iter().map(|d| (d.clone(), c)));
             sets.push(("controller.skyhook.damping".into(), c_sky));
             let v = exact(model, &sets, Some(Law::Skyhook), options)?;
@@ -148,59 +198,62 @@ pub fn run(model: &Arc<Model>, options: &Options) -> Result<()> {
         }
         carpet.push((c_sky, line));
     }
-    if let Some(path) = &options.plot {
-        let mut series: Vec<Series> = carpet
-            .iter()
-            .map(|(c_sky, line)| Series { label: format!("c_sky = {c_sky} N.s/m"), points: line.iter().map(|p| (p.1, p.2)).collect() })
-            .collect();
-        for (k, &c) in PASSIVE_DAMPINGS.iter().enumerate() {
-            series.push(Series {
-                label: format!("passive c = {c} N.s/m"),
-                points: carpet.iter().map(|(_, line)| (line[k].1, line[k].2)).collect(),
-            });
-        }
-        let title = format!(
-            "{} on ISO 8608 class {} at {:.1} km/h: ideal skyhook over passive damping",
-            model.name,
-            options.road_class.to_ascii_uppercase(),
-            options.speed * 3.6
-        );
-        write_atomically(path, |partial| {
-            Ok(plot::lines(partial, &title, "Wk-weighted body acceleration RMS (m/s2)", "dynamic tire load RMS (N)", &series)?)
-        })?;
+    Ok(carpet)
+}
+
+fn plot_carpet(model: &Model, options: &Options, carpet: &Carpet, path: &Path) -> Result<()> {
+    let mut series: Vec<Series> = carpet
+        .iter()
+        .map(|(c_sky, line)| Series { label: format!("c_sky = {c_sky} N.s/m"), points: line.iter().map(|p| (p.1, p.2)).collect() })
+        .collect();
+    for (k, &c) in PASSIVE_DAMPINGS.iter().enumerate() {
+        series.push(Series {
+            label: format!("passive c = {c} N.s/m"),
+            points: carpet.iter().map(|(_, line)| (line[k].1, line[k].2)).collect(),
+        });
     }
-    if options.json {
-        let table: Vec<Value> = rows
-            .iter()
-            .map(|r| json!({"law": r.label, "method": r.method, "body.a": r.values[0], "body.a_wk": r.values[1], "suspension.deflection": r.values[2], "tire.force": r.values[3]}))
-            .collect();
-        let grid: Vec<Value> = carpet
-            .iter()
-            .flat_map(|(c_sky, line)| {
-                line.iter().map(move |p| json!({"skyhook": c_sky, "passive": p.0, "body.a_wk": p.1, "tire.force": p.2}))
-            })
-            .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(
-                &json!({"model": model.name, "road_class": options.road_class, "speed": options.speed, "laws": table, "carpet": grid})
-            )
-            .expect("JSON")
-        );
-        return Ok(());
-    }
+    let title = format!(
+        "{} on ISO 8608 class {} at {:.1} km/h: ideal skyhook over passive damping",
+        model.name,
+        options.road_class.to_ascii_uppercase(),
+        options.speed * 3.6
+    );
+    write_atomically(path, |partial| {
+        Ok(plot::lines(partial, &title, "Wk-weighted body acceleration RMS (m/s2)", "dynamic tire load RMS (N)", &series)?)
+    })
+}
+
+fn print_json(model: &Model, options: &Options, rows: &[Row], carpet: &Carpet) {
+    let table: Vec<Value> = rows
+        .iter()
+        .map(|r| json!({"law": r.label, "method": r.method, "body.a": r.values[0], "body.a_wk": r.values[1], "suspension.deflection": r.values[2], "tire.force": r.values[3]}))
+        .collect();
+    let grid: Vec<Value> = carpet
+        .iter()
+        .flat_map(|(c_sky, line)| line.iter().map(move |p| json!({"skyhook": c_sky, "passive": p.0, "body.a_wk": p.1, "tire.force": p.2})))
+        .collect();
+    println!(
+        "{}",
+        serde_json::to_string_pretty(
+            &json!({"model": model.name, "road_class": options.road_class, "speed": options.speed, "laws": table, "carpet": grid})
+        )
+        .expect("JSON")
+    );
+}
+
+fn print_table(model: &Model, options: &Options, rows: &[Row]) {
     println!(
         "{} on ISO 8608 class {} at {:.2} m/s ({:.1} km/h), road band {}-{} cycles/m; semi-active laws co-simulated for {} s",
         model.name,
         options.road_class.to_ascii_uppercase(),
         options.speed,
         options.speed * 3.6,
-        ROAD_BAND.0,
-        ROAD_BAND.1,
+        ISO_8608_BAND.0,
+        ISO_8608_BAND.1,
         options.duration
     );
     println!("{:<28} {:<10} {:>12} {:>12} {:>14} {:>14}", "law", "method", "body.a", "Wk body.a", "travel (m)", "tire load (N)");
-    for r in &rows {
+    for r in rows {
         println!(
             "{:<28} {:<10} {:>12} {:>12} {:>14} {:>14}",
             r.label,
@@ -211,5 +264,4 @@ pub fn run(model: &Arc<Model>, options: &Options) -> Result<()> {
             sci(r.values[3], 4)
         );
     }
-    Ok(())
 }

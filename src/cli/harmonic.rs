@@ -4,8 +4,10 @@
 //! take, unless `--hold` asks for what a zero-order-hold master sees.
 
 use std::f64::consts::PI;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
+
+use clap::Args;
 
 use nalgebra::{Matrix3, Vector3};
 use ridefmu::loader::{Fmu, Instance};
@@ -15,9 +17,94 @@ use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::{InputKind, Model};
 use serde_json::{Map, json};
 
-use super::args;
 use super::plot::{self, Panel, Series};
-use super::sci;
+use ridefmu::args;
+use ridefmu::master::existing_fmu;
+use ridefmu::output::{sci, write_atomically};
+
+use super::package::PackagedForRun;
+use super::shared::{Common, ModelArgs, SpeedArg};
+
+#[derive(Args)]
+pub struct HarmonicArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Road wavelength L in m.
+    #[arg(long)]
+    wavelength: f64,
+    #[command(flatten)]
+    speed: SpeedArg,
+    /// Road amplitude Y in m.
+    #[arg(long, default_value_t = 0.01)]
+    amplitude: f64,
+    /// Simulated time in s.
+    #[arg(long, default_value_t = 10.0)]
+    duration: f64,
+    /// Communication step in s.
+    #[arg(long, default_value_t = 0.001)]
+    step: f64,
+    /// Delay each wheel by its distance behind the foremost one (BicycleCar, FullCar:
+    /// (a1 + a2) / v).
+    #[arg(long)]
+    wheelbase_delay: bool,
+    /// Drive the right track out of phase with the left (HalfCar, FullCar: roll).
+    #[arg(long)]
+    anti_phase: bool,
+    /// Hold each input over its step, as a zero-order-hold master does, instead of passing
+    /// the road's slope (first-order hold).
+    #[arg(long)]
+    hold: bool,
+    /// Write the input and the body and wheel responses as an SVG figure.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+    /// The FMU to run (default: fmu/<MODEL>.fmu for a shipped model; a model file is
+    /// packaged into a temporary folder first).
+    #[arg(long)]
+    fmu: Option<PathBuf>,
+    #[command(flatten)]
+    common: Common,
+}
+
+impl HarmonicArgs {
+    pub fn run(self) -> Result<()> {
+        let chosen = self.model.chosen()?;
+        let model = &chosen.model;
+        let assignments = args::assignments(model, &self.common.set)?;
+        let excitation = Excitation {
+            wavelength: args::positive("--wavelength", self.wavelength)?,
+            speed: self.speed.value()?,
+            amplitude: args::positive("--amplitude", self.amplitude)?,
+            duration: args::positive("--duration", self.duration)?,
+            step: args::positive("--step", self.step)?,
+            wheelbase_delay: self.wheelbase_delay,
+            anti_phase: self.anti_phase,
+            hold: self.hold,
+        };
+        let packaged = if self.fmu.is_none() { PackagedForRun::new(&chosen, "harmonic")? } else { None };
+        let fmu = existing_fmu(match (self.fmu, &packaged) {
+            (Some(path), _) => path,
+            (None, Some(packaged)) => packaged.fmu.clone(),
+            (None, None) => Path::new("fmu").join(format!("{}.fmu", model.name)),
+        })?;
+        let response = simulate(model, &fmu, &assignments, &excitation)?;
+        if let Some(path) = self.plot {
+            let title = format!(
+                "{}: L = {} m, v = {:.1} km/h, Y = {} m",
+                model.name,
+                excitation.wavelength,
+                excitation.speed * 3.6,
+                excitation.amplitude
+            );
+            write_atomically(&path, |partial| plot(partial, &title, &response))?;
+        }
+        if self.common.json {
+            println!("{}", serde_json::to_string(&to_json(model, &excitation, &response)).expect("JSON"));
+        } else {
+            print(model, &excitation, &response);
+        }
+        Ok(())
+    }
+}
 
 pub struct Excitation {
     pub wavelength: f64,

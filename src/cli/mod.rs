@@ -1,26 +1,93 @@
-//! The command-line tools on top of the library.
+//! The command-line tools on top of the library: each command's arguments and run in its
+//! module, the argument groups several take in [`shared`].
 
-pub mod args;
 pub mod bench;
 pub mod compare;
 pub mod harmonic;
 pub mod modes;
+pub mod package;
 pub mod plot;
 pub mod random;
 pub mod report;
 pub mod ride;
+pub mod shared;
 pub mod simulate;
 pub mod sweep;
 pub mod table;
 
-/// Scientific notation with a signed two-digit exponent, as engineers read it: `1.035e+00`.
-pub fn sci(x: f64, digits: usize) -> String {
-    let s = format!("{x:.digits$e}");
-    match s.split_once('e') {
-        Some((mantissa, exponent)) => {
-            let e: i32 = exponent.parse().unwrap_or(0);
-            format!("{mantissa}e{}{:02}", if e < 0 { '-' } else { '+' }, e.abs())
+use clap::{Parser, Subcommand};
+use ridefmu_core::error::Result;
+
+#[derive(Parser)]
+#[command(version, about = "Road-vehicle ride models as exact FMI 2.0 and FMI 3.0 FMUs, and the thesis' analyses")]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Package FMUs into a folder: shipped models by name, and model files with --model
+    /// (every shipped unit when nothing is named); the FMI 3.0 editions go into its fmi3/.
+    #[command(after_help = "Example:\n  ridefmu package --model examples/models/ThreeAxleTruck.toml --out my-fmus")]
+    Package(package::PackageArgs),
+    /// Write every model's modelDescription.xml into a folder, the FMI 3.0 ones into its fmi3/
+    /// (the committed copies live in modelDescription/, and a test fails when they are stale).
+    #[command(after_help = "Example:\n  ridefmu model-descriptions --out modelDescription")]
+    ModelDescriptions(package::ModelDescriptionsArgs),
+    /// Undamped natural frequencies, modal damping ratios and mass-normalized mode shapes.
+    #[command(after_help = "Example:\n  ridefmu modes BicycleCar --set rear.suspension.stiffness=8000")]
+    Modes(modes::ModesArgs),
+    /// Response to a sinusoidal road from rest, run through the packaged FMU, with the
+    /// analytic steady state of every output.
+    #[command(after_help = "Example:\n  ridefmu harmonic QuarterCar2DOF --wavelength 6 --speed 50km/h --plot run.svg")]
+    Harmonic(harmonic::HarmonicArgs),
+    /// Mean squares under white-noise wheel forces (thesis §3.3): modal-diagonal and exact.
+    #[command(after_help = "Example:\n  ridefmu random HalfCar --set antiroll.stiffness=10000")]
+    Random(random::RandomArgs),
+    /// Ride comfort and road holding on an ISO 8608 road (its band of 0.011 to 2.83 cycles/m, or white with --white).
+    #[command(after_help = "Example:\n  ridefmu ride FullCar --road-class C --speed 50km/h --seat 0.4,0.35")]
+    Ride(ride::RideArgs),
+    /// Ride metrics of many designs in parallel: a grid, a random or Latin-hypercube sample over
+    /// --vary ranges, or a CSV of designs; CSV, Parquet and JSON per design, a carpet plot and
+    /// the Pareto front of comfort, road holding and suspension travel.
+    #[command(
+        after_help = "Example:\n  ridefmu sweep QuarterCar2DOF --road-class C --speed 50km/h --vary suspension.damping=500..3000 --grid 20"
+    )]
+    Sweep(sweep::SweepArgs),
+    /// Drive a car over a road: the packaged Road and car FMUs co-simulated through their C
+    /// API, with a CSV of every output, a figure and a ride summary (RMS, Wk-weighted RMS, peak
+    /// and VDV of body.a, RMS deflections and tire loads, lift-offs).
+    #[command(after_help = "Example:\n  ridefmu simulate HalfCar --road iso8608:D --speed 80km/h --duration 60 --plot run.svg")]
+    Simulate(simulate::SimulateArgs),
+    /// Passive against every control law on one ISO 8608 road: RMS and Wk body acceleration,
+    /// suspension travel and dynamic tire load (ideal laws exact, semi-active ones
+    /// co-simulated), and a carpet plot over the skyhook gain and the passive damping.
+    #[command(after_help = "Example:\n  ridefmu compare QuarterCar2DOF --road-class C --speed 50km/h --plot compare.svg")]
+    Compare(compare::CompareArgs),
+    /// Reproduce the thesis' chapter 3 as one page (index.html and report.md) with figures.
+    #[command(after_help = "Example:\n  ridefmu report --out report   # then open report/index.html")]
+    Report(report::ReportArgs),
+    /// Benchmark the co-simulation step through the C ABI against a fixed-size kernel, the price of
+    /// accuracy against RK4 and Euler, retuning, and fmpy runs; writes JSON as well.
+    #[command(after_help = "Example:\n  ridefmu bench --out bench.json")]
+    Bench(bench::BenchArgs),
+}
+
+impl Command {
+    pub fn run(self) -> Result<()> {
+        match self {
+            Command::Package(a) => a.run(),
+            Command::ModelDescriptions(a) => a.run(),
+            Command::Modes(a) => a.run(),
+            Command::Harmonic(a) => a.run(),
+            Command::Random(a) => a.run(),
+            Command::Ride(a) => a.run(),
+            Command::Sweep(a) => a.run(),
+            Command::Simulate(a) => a.run(),
+            Command::Compare(a) => a.run(),
+            Command::Report(a) => a.run(),
+            Command::Bench(a) => a.run(),
         }
-        None => s,
     }
 }

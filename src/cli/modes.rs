@@ -1,9 +1,27 @@
 //! `ridefmu modes`: natural frequencies, modal damping and mass-normalized mode shapes.
 
+use clap::Args;
 use ridefmu_core::assembly::{Mechanics, Modes};
 use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;
 use serde_json::json;
+
+use super::shared::{Common, ModelArgs};
+
+#[derive(Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    #[command(flatten)]
+    common: Common,
+}
+
+impl ModesArgs {
+    pub fn run(self) -> Result<()> {
+        let chosen = self.model.chosen()?;
+        run(&chosen.model, &self.common.parameters(&chosen.model)?, self.common.json)
+    }
+}
 
 pub fn run(model: &Model, parameters: &[f64], as_json: bool) -> Result<()> {
     let modes = Modes::new(&Mechanics::assemble(model, parameters));

@@ -5,7 +5,8 @@ use std::path::Path;
 use plotters::coord::combinators::IntoLogRange;
 use plotters::prelude::*;
 
-use super::sci;
+use ridefmu::master::Traces;
+use ridefmu::output::sci;
 
 pub struct Series {
     pub label: String,
@@ -15,6 +16,16 @@ pub struct Series {
 pub struct Panel {
     pub y_label: String,
     pub series: Vec<Series>,
+}
+
+/// A run's drawn outputs as stacked panels, one output each.
+pub fn traces(traces: &Traces) -> Vec<Panel> {
+    traces
+        .names
+        .iter()
+        .zip(&traces.points)
+        .map(|(name, points)| Panel { y_label: name.clone(), series: vec![Series { label: name.clone(), points: points.clone() }] })
+        .collect()
 }
 
 const COLORS: [RGBColor; 6] = [

@@ -1,11 +1,34 @@
 //! `ridefmu random`: the thesis' §3.3 white-noise wheel forces, modal-diagonal and exact.
 
+use clap::Args;
+use ridefmu::args;
 use ridefmu_core::analysis::random::wheel_force_response;
 use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;
 use serde_json::{Map, json};
 
-use super::sci;
+use ridefmu::output::sci;
+
+use super::shared::{Common, ModelArgs};
+
+#[derive(Args)]
+pub struct RandomArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Force level S0 (two-sided spectral density, N² s/rad) on every wheel.
+    #[arg(long, default_value_t = 1.0)]
+    s0: f64,
+    #[command(flatten)]
+    common: Common,
+}
+
+impl RandomArgs {
+    pub fn run(self) -> Result<()> {
+        let chosen = self.model.chosen()?;
+        let parameters = self.common.parameters(&chosen.model)?;
+        run(&chosen.model, &parameters, args::positive("--s0", self.s0)?, self.common.json)
+    }
+}
 
 pub fn run(model: &Model, parameters: &[f64], s0: f64, as_json: bool) -> Result<()> {
     let rows = wheel_force_response(model, parameters, s0)?;

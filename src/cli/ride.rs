@@ -1,13 +1,53 @@
 //! `ridefmu ride`: ride comfort and road holding on an ISO 8608 road.
 
-use super::sci;
+use std::sync::Arc;
+
+use clap::Args;
+use ridefmu::args;
+use ridefmu::output::sci;
 use ridefmu_core::analysis::ride::{self, Metric, RELATIVE_TOLERANCE, Ride, Rms};
 use ridefmu_core::analysis::weighting::comfort;
 use ridefmu_core::assembly::StateSpace;
+use ridefmu_core::control::Law;
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::Model;
 use ridefmu_core::road::Tracks;
 use serde_json::{Map, Value, json};
+
+use super::shared::{Common, ModelArgs, RoadArgs};
+
+#[derive(Args)]
+pub struct RideArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// The driver's position on the body, m ahead of and m left of the centre of gravity,
+    /// where ISO 2631-1's comfort value is taken (as driver.a).
+    #[arg(long, value_name = "X,Y", default_value = "0.4,0.35")]
+    seat: String,
+    /// Close every corner's actuator by an ideal linear law (gain --set
+    /// controller.skyhook.damping=... or controller.groundhook.damping=...).
+    #[arg(long, value_parser = ["skyhook", "groundhook"])]
+    controller: Option<String>,
+    #[command(flatten)]
+    common: Common,
+}
+
+impl RideArgs {
+    pub fn run(self) -> Result<()> {
+        let chosen = self.model.chosen()?;
+        let car = match &self.controller {
+            Some(name) => Arc::new(ridefmu_core::control::closed_loop(&chosen.model, Law::from_name(name)?)?),
+            None => chosen.model.clone(),
+        };
+        let parameters = self.common.parameters(&car)?;
+        let road = self.road.road()?;
+        let (x, y) = args::point("--seat", &self.seat)?;
+        let model = ride::with_driver(&car, x, y)?;
+        run(&model, &parameters, &road, self.common.json)
+    }
+}
 
 pub struct Road {
     pub class: String,

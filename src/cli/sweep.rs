@@ -5,7 +5,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use ridefmu_core::analysis::ride::{Metric, Rms};
+use clap::Args;
+use ridefmu::args;
+use ridefmu_core::analysis::ride::{Metric, Rms, with_driver};
 use ridefmu_core::analysis::sweep::{self, Outcome, Sampling, Vary};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::Model;
@@ -13,8 +15,74 @@ use serde_json::{Map, Value, json};
 
 use super::plot;
 use super::ride::Road;
-use super::sci;
+use super::shared::{ModelArgs, RoadArgs};
 use super::table::{self, Cells, Column};
+use ridefmu::output::sci;
+
+#[derive(Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// The driver's position on the body, m ahead of and m left of the centre of gravity.
+    #[arg(long, value_name = "X,Y", default_value = "0.4,0.35")]
+    seat: String,
+    /// Vary a parameter over a range (repeatable): --vary suspension.stiffness=8000..20000
+    #[arg(long, value_name = "NAME=LOW..HIGH")]
+    vary: Vec<String>,
+    /// N evenly spaced values of each varied parameter, every combination.
+    #[arg(long, value_name = "N")]
+    grid: Option<usize>,
+    /// N designs drawn uniformly from the ranges.
+    #[arg(long, value_name = "N")]
+    random: Option<usize>,
+    /// N designs of a Latin hypercube over the ranges.
+    #[arg(long, value_name = "N")]
+    lhs: Option<usize>,
+    /// A CSV of designs: a header of parameter names, one row per design.
+    #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["grid", "random", "lhs", "vary"])]
+    designs: Option<PathBuf>,
+    /// Seed of the random and Latin-hypercube samples.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Write every design's metrics to this CSV file.
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Write the CSV's columns to this Parquet file (typed: INT64, DOUBLE, BOOLEAN, UTF-8;
+    /// null where the CSV cell is empty).
+    #[arg(long, value_name = "FILE.parquet")]
+    parquet: Option<PathBuf>,
+    /// Write every design's metrics and the Pareto front to this JSON file.
+    #[arg(long, value_name = "FILE.json")]
+    json: Option<PathBuf>,
+    /// Draw the carpet plot (comfort, road holding, suspension travel) as SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+    /// Set a parameter of every design (repeatable): --set rayleigh.beta=0
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+}
+
+impl SweepArgs {
+    pub fn run(self) -> Result<()> {
+        let chosen = self.model.chosen()?;
+        let parameters = args::parameters(&chosen.model, &args::assignments(&chosen.model, &self.set)?, false)?;
+        let road = self.road.road()?;
+        let (x, y) = args::point("--seat", &self.seat)?;
+        let model = with_driver(&chosen.model, x, y)?;
+        let sampling = match (self.grid, self.random, self.lhs) {
+            (Some(n), None, None) => Some(Sampling::Grid(n)),
+            (None, Some(n), None) => Some(Sampling::Random(n)),
+            (None, None, Some(n)) => Some(Sampling::LatinHypercube(n)),
+            (None, None, None) => None,
+            _ => return Err(Error::Invalid("give one of --grid, --random and --lhs".into())),
+        };
+        let (vary, designs, seed, out, parquet, json, plot) =
+            (self.vary, self.designs, self.seed, self.out, self.parquet, self.json, self.plot);
+        run(&model, &parameters, &road, &Options { vary, sampling, designs, seed, out, parquet, json, plot })
+    }
+}
 
 pub struct Options {
     /// `NAME=LOW..HIGH` each.

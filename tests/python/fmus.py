@@ -2,6 +2,7 @@
 --release`) and the example model files (examples/models/, packaged here once per change)."""
 
 import contextlib
+import functools
 import os
 import pathlib
 import subprocess
@@ -12,11 +13,11 @@ import fmpy
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from cli import BINARY, ROOT
+
 FMU_DIR = pathlib.Path(os.environ.get("RIDEFMU_FMU_DIR", ROOT / "fmu"))
 EXAMPLES = ROOT / "examples" / "models"
 EXAMPLE_DIR = ROOT / "target" / "example-fmus"
-BINARY = pathlib.Path(os.environ.get("RIDEFMU_BIN", ROOT / "target" / "release" / "ridefmu"))
 
 
 def _package_examples():
@@ -51,6 +52,29 @@ def path(model):
     return str(p)
 
 
+@functools.cache
+def description(path):
+    """The model description of the FMU at `path`, read once: many tests want its variables."""
+    return read_model_description(str(path))
+
+
+def outputs(model):
+    """The names of the unit's outputs, in the model description's order."""
+    return [v.name for v in description(path(model)).modelVariables if v.causality == "output"]
+
+
+# Where unzipped() puts its folders: the Python suite's conftest.py points it into pytest's
+# temporary folder for the session; None (a script's run) is the system's temporary folder.
+UNZIP_ROOT = None
+
+
+@functools.cache
+def unzipped(path):
+    """The FMU at `path` unzipped, once a process: fmpy's extract makes a new folder in the
+    temporary folder each time it is called and leaves it there."""
+    return extract(str(path), unzipdir=tempfile.mkdtemp(prefix=pathlib.Path(path).stem + "-", dir=UNZIP_ROOT))
+
+
 def model_file(model):
     """The example model file a unit was packaged from, or None for a shipped unit."""
     p = EXAMPLES / f"{model}.toml"
@@ -83,26 +107,21 @@ def instantiate_logged(model, messages):
     def logger(component_environment, instance_name, status, category, message):
         messages.append(message.decode())
 
-    md = read_model_description(path(model))
-    fmu = fmpy.instantiate_fmu(extract(path(model)), md, fmi_type="CoSimulation", logger=logger)
+    md = description(path(model))
+    fmu = fmpy.instantiate_fmu(unzipped(path(model)), md, fmi_type="CoSimulation", logger=logger)
     _KEPT_CALLBACKS.append(fmu.callbacks)
     return fmu, {v.name: v.valueReference for v in md.modelVariables}
-
-
-_extracted = {}
 
 
 class Slave:
     """One Co-Simulation instance with named access to its variables."""
 
     def __init__(self, model, parameters=None, name="test"):
-        md = read_model_description(path(model))
-        if model not in _extracted:
-            _extracted[model] = extract(path(model))
+        md = description(path(model))
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.variables = {v.name: v for v in md.modelVariables}
-        self.outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=_extracted[model],
+        self.outputs = outputs(model)
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped(path(model)),
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)

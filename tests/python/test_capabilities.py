@@ -9,7 +9,6 @@ import fmpy
 import numpy as np
 import pytest
 import scipy.linalg
-from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model
 
 import fmus
@@ -96,8 +95,8 @@ def test_output_derivatives_are_exact(model):
 
 
 def model_exchange(model, name):
-    md = read_model_description(fmus.path(model))
-    fmu = FMU2Model(guid=md.guid, unzipDirectory=extract(fmus.path(model)),
+    md = fmus.description(fmus.path(model))
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=fmus.unzipped(fmus.path(model)),
                     modelIdentifier=md.modelExchange.modelIdentifier, instanceName=name)
     fmu.instantiate()
     fmu.setupExperiment(startTime=0.0)
@@ -116,7 +115,7 @@ def test_directional_derivatives_match_central_differences(model):
     states = [c[0] for c in oracle.coordinates(model)] + [c[1] for c in oracle.coordinates(model)]
     inputs = oracle.inputs(model)
     unknowns = [v for v in vr if v.startswith("der(")] + [
-        o for o in vr if o in {v.name for v in read_model_description(fmus.path(model)).modelVariables if v.causality == "output"}]
+        o for o in vr if o in set(fmus.outputs(model))]
     x0 = rng.uniform(-0.02, 0.02, n)
     u0 = rng.uniform(-0.02, 0.02, len(inputs))
 

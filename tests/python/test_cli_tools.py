@@ -107,7 +107,7 @@ def test_harmonic_runs_with_held_inputs_equal_fmpy(model, wavelength, overrides,
     # fmpy interpolates its input table at each step's start, a last bit off the samples: the
     # state then differs by roundoff of its own size, which shows in the outputs of each unit
     # relative to the largest of them (a pitch that anti-phase tracks leave small beside the roll).
-    units = {v.name: v.unit for v in fmpy.read_model_description(fmus.path(model)).modelVariables}
+    units = {v.name: v.unit for v in fmus.description(fmus.path(model)).modelVariables}
     ranges = {n: np.ptp(np.array(o["series"])) for n, o in out["outputs"].items()}
     for name, o in out["outputs"].items():
         series = np.array(o["series"])
@@ -163,9 +163,9 @@ class Page(html.parser.HTMLParser):
             self.caption += data
 
 
-def test_report_contains_every_table_and_figure(tmp_path):
+def test_report_contains_every_table_and_figure(tmp_path, fmu_dir):
     out = tmp_path / "report"
-    done = cli.run("report", "--out", out, "--fmu-dir", fmus.FMU_DIR)
+    done = cli.run("report", "--out", out, "--fmu-dir", fmu_dir)
     assert done.returncode == 0, done.stderr
     html = (out / "index.html").read_text()
     markdown = (out / "report.md").read_text()
@@ -241,11 +241,10 @@ def test_a_failed_report_writes_nothing(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_benchmark_runs_and_describes_the_machine(tmp_path):
+def test_benchmark_runs_and_describes_the_machine(tmp_path, fmu_dir, venv):
     # Only that it runs and reports what it promises; no time is asserted.
     out = tmp_path / "bench.json"
-    python = cli.ROOT / ".venv" / "bin" / "python"
-    done = cli.run("bench", "--quick", "--fmu-dir", fmus.FMU_DIR, "--out", out, "--python", python)
+    done = cli.run("bench", "--quick", "--fmu-dir", fmu_dir, "--out", out, "--python", venv / "bin" / "python")
     assert done.returncode == 0, done.stderr
     report = json.loads(out.read_text())
     assert report["machine"]["cores"] >= 1

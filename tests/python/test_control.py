@@ -159,12 +159,12 @@ def test_the_m06_quarter_vehicle_skyhook_beats_its_passive_damper_in_comfort():
     assert rows["skyhook 1000"][0] < min(rows["passive 200"][0], rows["passive 1000"][0])
 
 
-def test_compare_gives_the_exact_rows_of_the_band_limited_road():
+def test_compare_gives_the_exact_rows_of_the_band_limited_road(fmu_dir):
     """compare's passive and ideal-law rows: the spectral RMS over the Road unit's band
     (0.011 to 2.83 cycles/m at the speed), here by scipy on the M06 vehicle."""
     model, speed = "QuarterCar2DOF", 50 / 3.6
     sets = {**M06, "suspension.damping": 1000.0, "controller.skyhook.damping": 2500.0, "controller.groundhook.damping": 1500.0}
-    rows = {r["law"]: r for r in cli.json_of("compare", model, "--duration", "20", "--fmu-dir", fmus.FMU_DIR, *cli.sets(sets))["laws"]}
+    rows = {r["law"]: r for r in cli.json_of("compare", model, "--duration", "20", "--fmu-dir", fmu_dir, *cli.sets(sets))["laws"]}
     p = oracle.parameters(model, **M06, **{"suspension.damping": 1000.0})
     band = (2 * np.pi * speed * 0.011, 2 * np.pi * speed * 2.83)
     names = ["body.a", "suspension.deflection", "tire.force"]
@@ -177,12 +177,12 @@ def test_compare_gives_the_exact_rows_of_the_band_limited_road():
         assert rows[label]["method"] == "simulated" and all(np.isfinite(rows[label][k]) for k in names)
 
 
-def test_compare_carpet_plot_draws_the_json_carpet(tmp_path):
+def test_compare_carpet_plot_draws_the_json_carpet(tmp_path, fmu_dir):
     """compare's SVG carpet: one line per skyhook gain (over the passive dampings) and one per
     passive damping (over the gains), whose vertices are the JSON carpet's (Wk RMS, tire load
     RMS) pairs under one affine map of the axes, to the pixel the SVG rounds to."""
     figure = tmp_path / "carpet.svg"
-    document = cli.json_of("compare", "QuarterCar2DOF", "--duration", "2", "--fmu-dir", fmus.FMU_DIR, "--plot", figure)
+    document = cli.json_of("compare", "QuarterCar2DOF", "--duration", "2", "--fmu-dir", fmu_dir, "--plot", figure)
     carpet = document["carpet"]
     gains = sorted({c["skyhook"] for c in carpet})
     dampings = sorted({c["passive"] for c in carpet})
@@ -212,10 +212,10 @@ def read_run(path):
 
 @pytest.mark.parametrize("model", ["QuarterCar2DOF", "FullCar"])
 @pytest.mark.parametrize("law", ["semi-skyhook", "add"])
-def test_semi_active_laws_never_push(model, law, tmp_path):
+def test_semi_active_laws_never_push(model, law, tmp_path, fmu_dir):
     out = tmp_path / "run.csv"
     done = cli.run("simulate", model, "--controller", law, "--duration", "5", "--road", "iso8608:D",
-                   "--set", "controller.damper.max=3000", "--out", out, "--fmu-dir", fmus.FMU_DIR)
+                   "--set", "controller.damper.max=3000", "--out", out, "--fmu-dir", fmu_dir)
     assert done.returncode == 0, done.stderr
     run = read_run(out)
     for suspension in oracle.file(model).actuated():

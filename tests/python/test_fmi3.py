@@ -14,7 +14,6 @@ import zlib
 import fmpy
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model, FMU2Slave
 from fmpy.fmi3 import FMU3Model, FMU3Slave
 from fmpy.validation import validate_fmu
@@ -22,7 +21,6 @@ from fmpy.validation import validate_fmu
 import fmus
 import oracle
 from oracle import MODELS
-from test_importers import assert_fmutool_finds_nothing, fmi_sim
 
 def seeded(name):
     return np.random.default_rng(zlib.crc32(name.encode()))
@@ -43,13 +41,13 @@ def test_fmpy_validation_finds_nothing(model):
 
 
 @pytest.mark.parametrize("model", MODELS + oracle.OTHER_UNITS)
-def test_fmu_manipulation_toolbox_finds_no_error(model):
+def test_fmu_manipulation_toolbox_finds_no_error(model, assert_fmutool_finds_nothing):
     assert_fmutool_finds_nothing(fmus.path3(model), "3")
 
 
 @pytest.mark.parametrize("model", MODELS)
 def test_same_variables_units_and_defaults(model):
-    md2, md3 = read_model_description(fmus.path(model)), read_model_description(fmus.path3(model))
+    md2, md3 = fmus.description(fmus.path(model)), fmus.description(fmus.path3(model))
     assert md3.guid == md2.guid
     v3 = {v.name: v for v in md3.modelVariables}
     time = v3.pop("time")
@@ -82,7 +80,7 @@ def test_fmpy_co_simulation_is_the_fmi2_run_bit_for_bit(model):
     p = oracle.random_parameters(model, rng)
     starts = {f"start.{c[0]}": rng.uniform(-0.02, 0.02) for c in oracle.coordinates(model)}
     signal = road_signal(model, rng, 1.0, 0.001)
-    outputs = [v.name for v in read_model_description(fmus.path(model)).modelVariables if v.causality in ("output", "calculatedParameter")]
+    outputs = [v.name for v in fmus.description(fmus.path(model)).modelVariables if v.causality in ("output", "calculatedParameter")]
     runs = [fmpy.simulate_fmu(path, start_values={**p, **starts}, stop_time=1.0, output_interval=0.001, input=signal, output=outputs)
             for path in (fmus.path(model), fmus.path3(model))]
     assert_same_bits(runs[1], runs[0], model)
@@ -90,9 +88,9 @@ def test_fmpy_co_simulation_is_the_fmi2_run_bit_for_bit(model):
 
 def model_exchange(model, fmi3):
     path = fmus.path3(model) if fmi3 else fmus.path(model)
-    md = read_model_description(path)
+    md = fmus.description(path)
     cls = FMU3Model if fmi3 else FMU2Model
-    fmu = cls(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
+    fmu = cls(guid=md.guid, unzipDirectory=fmus.unzipped(path), modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
     fmu.instantiate()
     if fmi3:
         fmu.enterInitializationMode()
@@ -128,7 +126,7 @@ def test_partial_derivatives_are_the_fmi2_ones_and_adjoints_their_transpose(mode
     fmu3.setContinuousStates((ctypes.c_double * n)(*x), n)
     fmu2.setReal([vr[i] for i in oracle.inputs(model)], list(u))
     fmu3.setFloat64([vr[i] for i in oracle.inputs(model)], list(u))
-    unknowns = [vr[o] for o in vr if o.startswith("der(")] + [vr[u.variable.name] for u in read_model_description(fmus.path(model)).outputs]
+    unknowns = [vr[o] for o in vr if o.startswith("der(")] + [vr[u.variable.name] for u in fmus.description(fmus.path(model)).outputs]
     knowns = [vr[c[0]] for c in oracle.coordinates(model)] + [vr[c[1]] for c in oracle.coordinates(model)] + [vr[i] for i in oracle.inputs(model)]
     columns = np.array([fmu3.getDirectionalDerivative(unknowns, [k], [1.0]) for k in knowns]).T
     fmi2 = np.array([fmu2.getDirectionalDerivative(unknowns, [k], [1.0]) for k in knowns]).T
@@ -144,9 +142,9 @@ def test_partial_derivatives_are_the_fmi2_ones_and_adjoints_their_transpose(mode
 
 def slave(model, fmi3, name, intermediate=None, required=()):
     path = fmus.path3(model) if fmi3 else fmus.path(model)
-    md = read_model_description(path)
+    md = fmus.description(path)
     cls = FMU3Slave if fmi3 else FMU2Slave
-    fmu = cls(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    fmu = cls(guid=md.guid, unzipDirectory=fmus.unzipped(path), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
     if fmi3:
         fmu.instantiate(intermediateUpdate=intermediate, requiredIntermediateVariables=list(required))
         fmu.enterInitializationMode(startTime=0.0)
@@ -228,10 +226,10 @@ def test_output_derivatives_and_fmu_state_through_fmpy():
         fmu.freeInstance()
 
 
-def run_fmi_sim(path, interface, tmp_path, model):
+def run_fmi_sim(fmi_sim, path, interface, tmp_path, model):
     out = tmp_path / f"{interface}-{pathlib.Path(path).parent.name}.csv"
     inits = [f"{name}={0.01 * (i + 1)!r}" for i, name in enumerate(n for n in oracle.inputs(model) if n.endswith(".z"))]
-    done = subprocess.run([fmi_sim(), "--model", path, "-o", str(out), "-q", interface, "--step", "0.001", "-f", "1.0",
+    done = subprocess.run([fmi_sim, "--model", path, "-o", str(out), "-q", interface, "--step", "0.001", "-f", "1.0",
                            *(arg for init in inits for arg in ("--init-values", init))],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
@@ -242,13 +240,13 @@ def run_fmi_sim(path, interface, tmp_path, model):
 
 @pytest.mark.parametrize("model", MODELS)
 @pytest.mark.parametrize("interface", ["co-simulation", "model-exchange"])
-def test_fmi_sim_runs_the_fmi3_edition_as_the_fmi2_one(model, interface, tmp_path):
+def test_fmi_sim_runs_the_fmi3_edition_as_the_fmi2_one(model, interface, tmp_path, fmi_sim):
     """Model Exchange (fmi-sim's Euler loop is the same for both versions): bit for bit.
     Co-Simulation: fmi-sim 0.7.0 steps an FMI 2.0 FMU by the output interval and an FMI 3.0 one
     by the difference of its communication points t0 + n·interval, step sizes that differ in
     their last bits, so the exact steps do too: agreement to 1e-12 of each output's range, as
     across importers."""
-    fmi2, fmi3 = (run_fmi_sim(p, interface, tmp_path, model) for p in (fmus.path(model), fmus.path3(model)))
+    fmi2, fmi3 = (run_fmi_sim(fmi_sim, p, interface, tmp_path, model) for p in (fmus.path(model), fmus.path3(model)))
     assert list(fmi3) == list(fmi2)
     for name in fmi2:
         if interface == "model-exchange":

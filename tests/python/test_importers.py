@@ -5,8 +5,7 @@ where the step sequence is the same the results agree to 1e-12 of each output's 
 
 import csv
 import ctypes
-import os
-import pathlib
+import functools
 import subprocess
 
 import fmpy
@@ -18,7 +17,6 @@ import oracle
 
 STEP, STOP = 0.001, 1.0
 STEPS = round(STOP / STEP)
-ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def road(model):
@@ -26,8 +24,10 @@ def road(model):
     return {n: 0.01 * (i + 1) for i, n in enumerate(oracle.inputs(model)) if n.endswith(".z")}
 
 
+# Once a model: every importer's run of it, in FMI 2.0 and 3.0, is compared with this one.
+@functools.cache
 def reference(model):
-    outputs = [v.name for v in fmpy.read_model_description(fmus.path(model)).modelVariables if v.causality == "output"]
+    outputs = fmus.outputs(model)
     result = fmpy.simulate_fmu(fmus.path(model), stop_time=STOP, output_interval=STEP, start_values=road(model), output=outputs)
     return outputs, result
 
@@ -121,17 +121,11 @@ def run_ecos(model, path):
     assert_agrees(model, time, {n: rows[:, i + 1] for i, n in enumerate(outputs)})
 
 
-def fmi_sim():
-    path = pathlib.Path(os.environ.get("RIDEFMU_FMI_SIM", ROOT / "target" / "tools" / "bin" / "fmi-sim"))
-    assert path.is_file(), f"{path} is missing: tools/test.sh installs fmi-sim"
-    return str(path)
-
-
 @pytest.mark.parametrize("model", oracle.MODELS)
-def test_fmi_sim(model, tmp_path):
+def test_fmi_sim(model, tmp_path, fmi_sim):
     out = tmp_path / "out.csv"
     inits = [f"{name}={value!r}" for name, value in road(model).items()]
-    done = subprocess.run([fmi_sim(), "--model", fmus.path(model), "-o", str(out), "-q",
+    done = subprocess.run([fmi_sim, "--model", fmus.path(model), "-o", str(out), "-q",
                            "co-simulation", "--step", str(STEP), "-f", str(STOP), "-n", "0",
                            *(arg for init in inits for arg in ("--init-values", init))],
                           capture_output=True, text=True)
@@ -143,16 +137,5 @@ def test_fmi_sim(model, tmp_path):
 
 
 @pytest.mark.parametrize("model", oracle.MODELS + oracle.OTHER_UNITS)
-def test_fmu_manipulation_toolbox_finds_no_error(model):
+def test_fmu_manipulation_toolbox_finds_no_error(model, assert_fmutool_finds_nothing):
     assert_fmutool_finds_nothing(fmus.path(model), "2")
-
-
-def assert_fmutool_finds_nothing(path, version):
-    """fmu-manipulation-toolbox's checker: the XSD and the semantic rules of FMI `version`."""
-    fmutool = pathlib.Path(os.environ.get("VIRTUAL_ENV", ROOT / ".venv")) / "bin" / "fmutool"
-    done = subprocess.run([str(fmutool), "-input", path, "-check"], capture_output=True, text=True)
-    text = done.stdout + done.stderr
-    assert done.returncode == 0, text
-    assert f"This FMU seems to be compliant with FMI-{version}.0" in text
-    assert f"No semantic error against the FMI-{version} standard" in text
-    assert "ERROR" not in text and "WARNING" not in text, text

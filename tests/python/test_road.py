@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 import scipy.signal
 import scipy.special
-from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 import fmus
@@ -26,9 +25,9 @@ class Road:
 
     def __init__(self, **values):
         path = fmus.path("Road")
-        md = read_model_description(path)
+        md = fmus.description(path)
         self.variables = {v.name: v for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier="Road", instanceName="road")
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=fmus.unzipped(path), modelIdentifier="Road", instanceName="road")
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
         self.set(**values)

@@ -12,7 +12,6 @@ import zipfile
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 import fmus
@@ -54,8 +53,8 @@ def bindings(path):
 
 def slave(model, name, values):
     path = fmus.path(model)
-    md = read_model_description(path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model, instanceName=name)
+    md = fmus.description(path)
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=fmus.unzipped(path), modelIdentifier=model, instanceName=name)
     fmu.instantiate()
     fmu.setupExperiment(startTime=0.0)
     variables = {v.name: v for v in md.modelVariables}
@@ -76,7 +75,7 @@ def reference(model, values, first_inputs_zero, read_after_transfer):
         fmu.enterInitializationMode()
     for fmu in (road, car):
         fmu.exitInitializationMode()
-    outputs = [v.name for v in read_model_description(fmus.path(model)).modelVariables if v.causality == "output"]
+    outputs = fmus.outputs(model)
     road_out = [rv[f"{w}.{s}"] for w, _ in wiring(model) for s in "zv"]
     car_in = [cv[f"{r}.{s}"] for _, r in wiring(model) for s in "zv"]
     u = [0.0] * len(car_in) if first_inputs_zero else road.getReal(road_out)

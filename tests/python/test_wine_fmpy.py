@@ -7,13 +7,13 @@ import os
 import pathlib
 import subprocess
 
+import cli
 import fmpy_run
 import fmus
 from oracle import MODELS
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-WINE_PYTHON = pathlib.Path(os.environ.get("RIDEFMU_WINE_PYTHON", ROOT / "target" / "wine-python")) / "python.exe"
-WINEPREFIX = os.environ.get("WINEPREFIX", str(ROOT / "target" / "wine"))
+WINE_PYTHON = pathlib.Path(os.environ.get("RIDEFMU_WINE_PYTHON", cli.ROOT / "target" / "wine-python")) / "python.exe"
+WINEPREFIX = os.environ.get("WINEPREFIX", str(cli.ROOT / "target" / "wine"))
 
 
 def windows_path(path):

@@ -9,7 +9,6 @@ pub mod assembly;
 pub mod control;
 pub mod engine;
 pub mod error;
-pub mod lyapunov;
 pub mod model;
 pub mod models;
 pub mod road;

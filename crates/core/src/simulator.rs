@@ -421,7 +421,7 @@ mod tests {
     }
 
     /// Every product and step of the shipped and example models runs fixed-size code: a size
-    /// missing from the lists in `engine.rs` would fall back to the generic loops (the same
+    /// missing from the lists in `engine/mod.rs` would fall back to the generic loops (the same
     /// results, at up to twice the cost).
     #[test]
     fn shipped_and_example_models_step_with_fixed_size_code() {

@@ -6,3 +6,4 @@ mod ffi;
 pub mod fmi2;
 pub mod fmi3;
 pub mod fmu;
+mod instance;

@@ -5,8 +5,8 @@
 use nalgebra::DMatrix;
 
 use crate::assembly::{Mechanics, Modes, StateSpace, element_values};
+use crate::engine::lyapunov;
 use crate::error::{Error, Result};
-use crate::lyapunov;
 use crate::model::Model;
 
 /// Mean square of one coordinate; `None` where it has none: a coordinate that moves with a

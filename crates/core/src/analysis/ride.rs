@@ -19,8 +19,8 @@ use nalgebra::{Complex, DMatrix, DVector};
 use super::quadrature::{self, Integral};
 use super::weighting;
 use crate::assembly::{Mechanics, Modes, StateSpace, element_values};
+use crate::engine::lyapunov::{self, Sylvester};
 use crate::error::{Error, Result};
-use crate::lyapunov::{self, Sylvester};
 use crate::model::{ElementKind, Expr, InputKind, Model, Motion, Point, Quantity};
 use crate::road::{Tracks, coherence};
 
@@ -117,7 +117,7 @@ fn wk() -> &'static Wk {
     WK.get_or_init(|| {
         let (a, b, c, d) = weighting::wk_state_space();
         assert_eq!(d, 0.0, "Wk is strictly proper");
-        let (a, scale) = crate::engine::balance(&a);
+        let (a, scale) = crate::engine::balancing::balance(&a);
         let b = DMatrix::from_fn(b.nrows(), 1, |i, _| b[(i, 0)] / scale[i]);
         let c = DMatrix::from_fn(1, c.ncols(), |_, j| c[(0, j)] * scale[j]);
         let gramian = lyapunov::continuous(&a.transpose(), &(c.transpose() * &c)).expect("a stable filter");
@@ -503,7 +503,7 @@ fn drifts(ss: &StateSpace, road_inputs: &[(usize, usize)], groups: &[Vec<usize>]
         b[(n + j, j)] = 1.0;
         c.column_mut(n + j).copy_from(&ss.d.column(z));
     }
-    let (a, scale) = crate::engine::balance(&a);
+    let (a, scale) = crate::engine::balancing::balance(&a);
     let b = DMatrix::from_fn(size, roads, |i, j| b[(i, j)] / scale[i]);
     let c = DMatrix::from_fn(c.nrows(), size, |i, j| c[(i, j)] * scale[j]);
     let svd = a.svd(true, true);

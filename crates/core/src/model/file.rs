@@ -79,7 +79,7 @@ struct ElementEntry {
     name: Spanned<String>,
     kind: Spanned<String>,
     label: Option<String>,
-    geometry: Spanned<BTreeMap<Spanned<String>, Spanned<Coefficient>>>,
+    geometry: GeometryEntry,
     road: Option<Spanned<String>>,
     stiffness: Spanned<f64>,
     damping: Option<Spanned<f64>>,
@@ -90,7 +90,7 @@ struct ElementEntry {
 struct PointEntry {
     name: Spanned<String>,
     label: Option<String>,
-    geometry: Spanned<BTreeMap<Spanned<String>, Spanned<Coefficient>>>,
+    geometry: GeometryEntry,
 }
 
 #[derive(Deserialize, Default)]
@@ -99,6 +99,9 @@ struct RayleighEntry {
     alpha: Option<Spanned<f64>>,
     beta: Option<Spanned<f64>>,
 }
+
+/// A geometry table as written: coefficients by coordinate name.
+type GeometryEntry = Spanned<BTreeMap<Spanned<String>, Spanned<Coefficient>>>;
 
 /// A geometry coefficient or road position as written: a number or an expression.
 enum Coefficient {
@@ -136,13 +139,49 @@ pub struct Loaded {
 
 /// Reads a model file. `file` names it in messages.
 pub fn parse(file: &str, text: &str) -> Result<Loaded> {
-    let fail = |span: Option<Range<usize>>, message: String| Error::ModelFile(Box::new(Diagnostic::at(file, text, span, message)));
-    let parsed: File = toml::from_str(text).map_err(|e| fail(e.span(), e.message().trim_end().to_string()))?;
-    Builder { fail: &fail }.build(parsed)
+    let builder = Builder { file, text };
+    let parsed: File = toml::from_str(text).map_err(|e| builder.fail(e.span(), e.message().trim_end()))?;
+    builder.build(parsed)
 }
 
+/// Makes the model from a parsed file, section by section in the order of the model's
+/// parameters; every problem becomes a diagnostic at its place in `text`.
 struct Builder<'a> {
-    fail: &'a dyn Fn(Option<Range<usize>>, String) -> Error,
+    file: &'a str,
+    text: &'a str,
+}
+
+/// The model's parameters in order, with the span of what defines each (for the check that
+/// names are unique).
+#[derive(Default)]
+struct Parameters {
+    list: Vec<Parameter>,
+    spans: Vec<Range<usize>>,
+}
+
+impl Parameters {
+    /// Appends `parameter`, returning its index.
+    fn add(&mut self, parameter: Parameter, span: Range<usize>) -> usize {
+        self.list.push(parameter);
+        self.spans.push(span);
+        self.list.len() - 1
+    }
+}
+
+/// An element as far as its parameters: its geometry and road come once every parameter and
+/// road is known.
+struct ElementParameters {
+    name: String,
+    kind: ElementKind,
+    label: String,
+    stiffness: usize,
+    damping: Option<usize>,
+}
+
+/// What geometry coefficients and road positions may refer to.
+struct Scope {
+    parameters: Vec<String>,
+    coordinates: Vec<String>,
 }
 
 /// First name parts the FMU's generated variables use.
@@ -168,8 +207,12 @@ fn list(names: impl IntoIterator<Item = impl AsRef<str>>) -> String {
 }
 
 impl Builder<'_> {
+    fn fail(&self, span: Option<Range<usize>>, message: impl Into<String>) -> Error {
+        Error::ModelFile(Box::new(Diagnostic::at(self.file, self.text, span, message)))
+    }
+
     fn error<T>(&self, span: Range<usize>, message: impl Into<String>) -> Result<T> {
-        Err((self.fail)(Some(span), message.into()))
+        Err(self.fail(Some(span), message))
     }
 
     fn name(&self, name: &Spanned<String>, what: &str) -> Result<String> {
@@ -208,6 +251,54 @@ impl Builder<'_> {
     }
 
     fn build(&self, file: File) -> Result<Loaded> {
+        self.check_header(&file)?;
+        let mut parameters = Parameters::default();
+        let coordinates = file.coordinates.iter().map(|c| self.coordinate(c, &mut parameters)).collect::<Result<Vec<_>>>()?;
+        for p in &file.parameters {
+            let parameter = self.parameter(p)?;
+            parameters.add(parameter, p.name.span());
+        }
+        // Element parameters come after the geometry, so geometry can only read earlier ones
+        // by order — but expressions are resolved against the full list below.
+        let element_parameters = file.elements.iter().map(|e| self.element_parameters(e, &mut parameters)).collect::<Result<Vec<_>>>()?;
+        let (alpha, beta) = self.rayleigh(&file, &mut parameters)?;
+        let scope = Scope {
+            parameters: parameters.list.iter().map(|p| p.name.clone()).collect(),
+            coordinates: coordinates.iter().map(|c| c.names()[0].clone()).collect(),
+        };
+        let roads = self.roads(&file, &scope)?;
+        let elements = file
+            .elements
+            .iter()
+            .zip(element_parameters)
+            .map(|(e, made)| self.element(e, made, &roads, &scope))
+            .collect::<Result<Vec<_>>>()?;
+        self.check_links(&file, &coordinates, &roads, &elements)?;
+        let points = file.points.iter().map(|p| self.point(p, &scope)).collect::<Result<Vec<_>>>()?;
+        let mut model = Model {
+            name: file.name.get_ref().clone(),
+            description: file.description.clone(),
+            source: file.source.clone(),
+            coordinates,
+            parameters: parameters.list,
+            elements,
+            roads,
+            points,
+            feedback: Vec::new(),
+            alpha,
+            beta,
+            states: Vec::new(),
+            inputs: Vec::new(),
+            outputs: Vec::new(),
+        };
+        model.derive_signals();
+        self.check_names(&model, &file, &parameters.spans)?;
+        let notes = self.check_system(&model, &file)?;
+        Ok(Loaded { model, notes })
+    }
+
+    /// The model's name names the FMU and its binary, and a model moves at least one body.
+    fn check_header(&self, file: &File) -> Result<()> {
         let name = file.name.get_ref();
         if !is_identifier(name) {
             return self.error(file.name.span(), format!("model name {name:?} must be an identifier (letters, digits, _; not starting with a digit): it names the FMU and its binary"));
@@ -215,145 +306,141 @@ impl Builder<'_> {
         if file.coordinates.is_empty() {
             return self.error(file.name.span(), "the model has no [[coordinates]]: give at least one body motion");
         }
-        let mut parameters: Vec<Parameter> = Vec::new();
-        let mut spans: Vec<Range<usize>> = Vec::new();
-        let mut add = |p: Parameter, span: Range<usize>| {
-            parameters.push(p);
-            spans.push(span);
-            parameters.len() - 1
-        };
+        Ok(())
+    }
 
-        let mut coordinates = Vec::new();
-        for c in &file.coordinates {
-            let body = self.name(&c.body, "body")?;
-            let motion = match c.motion.get_ref().as_str() {
-                "bounce" => Motion::Bounce,
-                "pitch" => Motion::Pitch,
-                "roll" => Motion::Roll,
-                other => return self.error(c.motion.span(), format!("motion {other:?} is unknown: use bounce, pitch or roll")),
-            };
-            let label = c.label.clone().unwrap_or_else(|| label_of(&body));
-            let inertia = c.inertia.get_ref();
-            let default_name = match motion {
-                Motion::Bounce => format!("{body}.mass"),
-                Motion::Pitch => format!("{body}.pitchInertia"),
-                Motion::Roll => format!("{body}.rollInertia"),
-            };
-            let (parameter_name, span) = match &inertia.name {
-                Some(n) => (self.name(n, "inertia parameter")?, n.span()),
-                None => (default_name, c.inertia.span()),
-            };
-            if let Some(unit) = &inertia.unit
-                && unit.get_ref() != motion.inertia_unit().name()
-            {
+    /// A `[[coordinates]]` entry, its mass or moment of inertia added to `parameters`.
+    fn coordinate(&self, c: &CoordinateEntry, parameters: &mut Parameters) -> Result<Coordinate> {
+        let body = self.name(&c.body, "body")?;
+        let motion = match c.motion.get_ref().as_str() {
+            "bounce" => Motion::Bounce,
+            "pitch" => Motion::Pitch,
+            "roll" => Motion::Roll,
+            other => return self.error(c.motion.span(), format!("motion {other:?} is unknown: use bounce, pitch or roll")),
+        };
+        let label = c.label.clone().unwrap_or_else(|| label_of(&body));
+        let inertia = c.inertia.get_ref();
+        let default_name = match motion {
+            Motion::Bounce => format!("{body}.mass"),
+            Motion::Pitch => format!("{body}.pitchInertia"),
+            Motion::Roll => format!("{body}.rollInertia"),
+        };
+        let (parameter_name, span) = match &inertia.name {
+            Some(n) => (self.name(n, "inertia parameter")?, n.span()),
+            None => (default_name, c.inertia.span()),
+        };
+        if let Some(unit) = &inertia.unit
+            && unit.get_ref() != motion.inertia_unit().name()
+        {
+            return self.error(
+                unit.span(),
+                format!(
+                    "the inertia of a {} coordinate is in {}, not {}",
+                    c.motion.get_ref(),
+                    motion.inertia_unit().name(),
+                    unit.get_ref()
+                ),
+            );
+        }
+        let what = match motion {
+            Motion::Bounce => "Mass",
+            Motion::Pitch => "Pitch moment of inertia",
+            Motion::Roll => "Roll moment of inertia",
+        };
+        let default = self.value(&inertia.default, &format!("the inertia {parameter_name}"), Bound::Positive)?;
+        let description = inertia.description.clone().unwrap_or_else(|| format!("{what} of the {label}"));
+        let index = parameters
+            .add(Parameter { name: parameter_name, unit: motion.inertia_unit(), default, bound: Bound::Positive, description }, span);
+        Ok(Coordinate { body, label, motion, inertia: index })
+    }
+
+    /// A `[[parameters]]` entry.
+    fn parameter(&self, p: &ParameterEntry) -> Result<Parameter> {
+        let name = self.name(&p.name, "parameter")?;
+        let unit = Unit::from_name(p.unit.get_ref()).ok_or_else(|| {
+            self.fail(
+                Some(p.unit.span()),
+                format!("unit {:?} is unknown (known: {})", p.unit.get_ref(), list(Unit::ALL.iter().map(|u| u.name()))),
+            )
+        })?;
+        let bound = match p.bound.as_ref().map(|b| b.get_ref().as_str()) {
+            None | Some("positive") => Bound::Positive,
+            Some("nonnegative") => Bound::NonNegative,
+            Some("finite") => Bound::Finite,
+            Some(other) => {
                 return self.error(
-                    unit.span(),
-                    format!(
-                        "the inertia of a {} coordinate is in {}, not {}",
-                        c.motion.get_ref(),
-                        motion.inertia_unit().name(),
-                        unit.get_ref()
-                    ),
+                    p.bound.as_ref().expect("some").span(),
+                    format!("bound {other:?} is unknown: use positive, nonnegative or finite"),
                 );
             }
-            let what = match motion {
-                Motion::Bounce => "Mass",
-                Motion::Pitch => "Pitch moment of inertia",
-                Motion::Roll => "Roll moment of inertia",
-            };
-            let default = self.value(&inertia.default, &format!("the inertia {parameter_name}"), Bound::Positive)?;
-            let description = inertia.description.clone().unwrap_or_else(|| format!("{what} of the {label}"));
-            let index =
-                add(Parameter { name: parameter_name, unit: motion.inertia_unit(), default, bound: Bound::Positive, description }, span);
-            coordinates.push(Coordinate { body, label, motion, inertia: index });
-        }
+        };
+        let default = self.value(&p.default, &name, bound)?;
+        Ok(Parameter { name, unit, default, bound, description: p.description.clone() })
+    }
 
-        for p in &file.parameters {
-            let name = self.name(&p.name, "parameter")?;
-            let unit = Unit::from_name(p.unit.get_ref()).ok_or_else(|| {
-                (self.fail)(
-                    Some(p.unit.span()),
-                    format!("unit {:?} is unknown (known: {})", p.unit.get_ref(), list(Unit::ALL.iter().map(|u| u.name()))),
-                )
-            })?;
-            let bound = match p.bound.as_ref().map(|b| b.get_ref().as_str()) {
-                None | Some("positive") => Bound::Positive,
-                Some("nonnegative") => Bound::NonNegative,
-                Some("finite") => Bound::Finite,
-                Some(other) => {
-                    return self.error(
-                        p.bound.as_ref().expect("some").span(),
-                        format!("bound {other:?} is unknown: use positive, nonnegative or finite"),
-                    );
-                }
-            };
-            let default = self.value(&p.default, &name, bound)?;
-            add(Parameter { name, unit, default, bound, description: p.description.clone() }, p.name.span());
-        }
+    /// An `[[elements]]` entry's stiffness and, where it has a damper, damping parameters.
+    fn element_parameters(&self, e: &ElementEntry, parameters: &mut Parameters) -> Result<ElementParameters> {
+        let name = self.name(&e.name, "element")?;
+        let kind = match e.kind.get_ref().as_str() {
+            "suspension" => ElementKind::Suspension,
+            "tire" => ElementKind::Tire,
+            "anti-roll" => ElementKind::AntiRoll,
+            "spring" => ElementKind::Spring,
+            other => {
+                return self.error(e.kind.span(), format!("element kind {other:?} is unknown: use suspension, tire, anti-roll or spring"));
+            }
+        };
+        let label = e.label.clone().unwrap_or_else(|| label_of(&name));
+        let k = self.value(&e.stiffness, &format!("{name}.stiffness"), Bound::NonNegative)?;
+        let stiffness = parameters.add(
+            Parameter {
+                name: format!("{name}.stiffness"),
+                unit: kind.stiffness_unit(),
+                default: k,
+                bound: Bound::NonNegative,
+                description: format!("Stiffness of the {label}"),
+            },
+            e.name.span(),
+        );
+        let damping = match (kind.damped(), &e.damping) {
+            (false, Some(d)) => {
+                return self.error(
+                    d.span(),
+                    format!("an {} element has no damper of its own: remove damping (rayleigh.beta still applies)", e.kind.get_ref()),
+                );
+            }
+            (false, None) => None,
+            (true, d) => {
+                let c = match d {
+                    Some(d) => self.value(d, &format!("{name}.damping"), Bound::NonNegative)?,
+                    None => 0.0,
+                };
+                Some(parameters.add(
+                    Parameter {
+                        name: format!("{name}.damping"),
+                        unit: Unit::NSPerM,
+                        default: c,
+                        bound: Bound::NonNegative,
+                        description: format!("Viscous damping of the {label} (in addition to rayleigh.beta times its stiffness)"),
+                    },
+                    e.name.span(),
+                ))
+            }
+        };
+        Ok(ElementParameters { name, kind, label, stiffness, damping })
+    }
 
-        // Element parameters come after the geometry, so geometry can only read earlier ones
-        // by order — but expressions are resolved against the full list below.
-        let mut element_parameters = Vec::new();
-        for e in &file.elements {
-            let name = self.name(&e.name, "element")?;
-            let kind = match e.kind.get_ref().as_str() {
-                "suspension" => ElementKind::Suspension,
-                "tire" => ElementKind::Tire,
-                "anti-roll" => ElementKind::AntiRoll,
-                "spring" => ElementKind::Spring,
-                other => {
-                    return self
-                        .error(e.kind.span(), format!("element kind {other:?} is unknown: use suspension, tire, anti-roll or spring"));
-                }
-            };
-            let label = e.label.clone().unwrap_or_else(|| label_of(&name));
-            let k = self.value(&e.stiffness, &format!("{name}.stiffness"), Bound::NonNegative)?;
-            let stiffness = add(
-                Parameter {
-                    name: format!("{name}.stiffness"),
-                    unit: kind.stiffness_unit(),
-                    default: k,
-                    bound: Bound::NonNegative,
-                    description: format!("Stiffness of the {label}"),
-                },
-                e.name.span(),
-            );
-            let damping = match (kind.damped(), &e.damping) {
-                (false, Some(d)) => {
-                    return self.error(
-                        d.span(),
-                        format!("an {} element has no damper of its own: remove damping (rayleigh.beta still applies)", e.kind.get_ref()),
-                    );
-                }
-                (false, None) => None,
-                (true, d) => {
-                    let c = match d {
-                        Some(d) => self.value(d, &format!("{name}.damping"), Bound::NonNegative)?,
-                        None => 0.0,
-                    };
-                    Some(add(
-                        Parameter {
-                            name: format!("{name}.damping"),
-                            unit: Unit::NSPerM,
-                            default: c,
-                            bound: Bound::NonNegative,
-                            description: format!("Viscous damping of the {label} (in addition to rayleigh.beta times its stiffness)"),
-                        },
-                        e.name.span(),
-                    ))
-                }
-            };
-            element_parameters.push((name, kind, label, stiffness, damping));
-        }
-        let rayleigh = |value: &Option<Spanned<f64>>, name: &str| -> Result<(f64, Range<usize>)> {
+    /// The `[rayleigh]` table's alpha and beta, added to `parameters`; their indices.
+    fn rayleigh(&self, file: &File, parameters: &mut Parameters) -> Result<(usize, usize)> {
+        let value = |value: &Option<Spanned<f64>>, name: &str| -> Result<(f64, Range<usize>)> {
             match value {
                 Some(v) => Ok((self.value(v, name, Bound::NonNegative)?, v.span())),
                 None => Ok((0.0, file.name.span())),
             }
         };
-        let (alpha_default, alpha_span) = rayleigh(&file.rayleigh.alpha, "rayleigh.alpha")?;
-        let (beta_default, beta_span) = rayleigh(&file.rayleigh.beta, "rayleigh.beta")?;
-        let alpha = add(
+        let (alpha_default, alpha_span) = value(&file.rayleigh.alpha, "rayleigh.alpha")?;
+        let (beta_default, beta_span) = value(&file.rayleigh.beta, "rayleigh.beta")?;
+        let alpha = parameters.add(
             Parameter {
                 name: "rayleigh.alpha".into(),
                 unit: Unit::PerS,
@@ -363,7 +450,7 @@ impl Builder<'_> {
             },
             alpha_span,
         );
-        let beta = add(
+        let beta = parameters.add(
             Parameter {
                 name: "rayleigh.beta".into(),
                 unit: Unit::S,
@@ -373,41 +460,48 @@ impl Builder<'_> {
             },
             beta_span,
         );
+        Ok((alpha, beta))
+    }
 
-        let names: Vec<String> = parameters.iter().map(|p| p.name.clone()).collect();
-        let expression = |c: &Spanned<Coefficient>| -> Result<Expr> {
-            match c.get_ref() {
-                Coefficient::Number(x) if x.is_finite() => Ok(Expr::Number(*x)),
-                Coefficient::Number(x) => self.error(c.span(), format!("{x} is not a finite number")),
-                Coefficient::Text(t) => {
-                    // The span of a string value includes its opening quote.
-                    let offset = c.span().start + 1;
-                    Expr::parse(t, &|n| names.iter().position(|k| k == n), &|n| {
-                        format!("unknown parameter {n:?} (parameters: {})", list(&names))
-                    })
-                    .map_err(|e| (self.fail)(Some(offset + e.span.start..offset + e.span.end), e.message))
-                }
+    /// A geometry coefficient or road position as an expression over the parameters.
+    fn expression(&self, c: &Spanned<Coefficient>, scope: &Scope) -> Result<Expr> {
+        let names = &scope.parameters;
+        match c.get_ref() {
+            Coefficient::Number(x) if x.is_finite() => Ok(Expr::Number(*x)),
+            Coefficient::Number(x) => self.error(c.span(), format!("{x} is not a finite number")),
+            Coefficient::Text(t) => {
+                // The span of a string value includes its opening quote.
+                let offset = c.span().start + 1;
+                Expr::parse(t, &|n| names.iter().position(|k| k == n), &|n| {
+                    format!("unknown parameter {n:?} (parameters: {})", list(names))
+                })
+                .map_err(|e| self.fail(Some(offset + e.span.start..offset + e.span.end), e.message))
             }
-        };
-        let coordinate_names: Vec<String> = coordinates.iter().map(|c| c.names()[0].clone()).collect();
-        let geometry = |g: &Spanned<BTreeMap<Spanned<String>, Spanned<Coefficient>>>| -> Result<Geometry> {
-            if g.get_ref().is_empty() {
-                return self.error(g.span(), "the geometry is empty: give the coefficient of at least one coordinate");
-            }
-            let mut entries = Vec::new();
-            for (key, coefficient) in g.get_ref() {
-                let Some(i) = coordinate_names.iter().position(|n| n == key.get_ref()) else {
-                    return self.error(
-                        key.span(),
-                        format!("{:?} is not a coordinate of this model (coordinates: {})", key.get_ref(), list(&coordinate_names)),
-                    );
-                };
-                entries.push((i, expression(coefficient)?));
-            }
-            entries.sort_by_key(|(i, _)| *i);
-            Ok(entries)
-        };
+        }
+    }
 
+    /// A geometry table: coefficients by coordinate, in the coordinates' order.
+    fn geometry(&self, g: &GeometryEntry, scope: &Scope) -> Result<Geometry> {
+        let coordinate_names = &scope.coordinates;
+        if g.get_ref().is_empty() {
+            return self.error(g.span(), "the geometry is empty: give the coefficient of at least one coordinate");
+        }
+        let mut entries = Vec::new();
+        for (key, coefficient) in g.get_ref() {
+            let Some(i) = coordinate_names.iter().position(|n| n == key.get_ref()) else {
+                return self.error(
+                    key.span(),
+                    format!("{:?} is not a coordinate of this model (coordinates: {})", key.get_ref(), list(coordinate_names)),
+                );
+            };
+            entries.push((i, self.expression(coefficient, scope)?));
+        }
+        entries.sort_by_key(|(i, _)| *i);
+        Ok(entries)
+    }
+
+    /// The `[[roads]]`, numbering their tracks in order of appearance.
+    fn roads(&self, file: &File, scope: &Scope) -> Result<Vec<Road>> {
         let mut tracks: Vec<String> = Vec::new();
         let mut roads = Vec::new();
         for r in &file.roads {
@@ -417,34 +511,40 @@ impl Builder<'_> {
                 tracks.len() - 1
             });
             let position = match &r.position {
-                Some(p) => expression(p)?,
+                Some(p) => self.expression(p, scope)?,
                 None => Expr::Number(0.0),
             };
             let label = r.label.clone().unwrap_or_else(|| label_of(&name));
             roads.push(Road { name, label, track, position });
         }
+        Ok(roads)
+    }
 
-        let mut elements = Vec::new();
-        for (e, (name, kind, label, stiffness, damping)) in file.elements.iter().zip(element_parameters) {
-            let road = match &e.road {
-                Some(link) => match roads.iter().position(|r| r.name == *link.get_ref()) {
-                    Some(r) => Some(r),
-                    None => {
-                        let known = if roads.is_empty() {
-                            "the model has no [[roads]]".to_string()
-                        } else {
-                            format!("roads: {}", list(roads.iter().map(|r| &r.name)))
-                        };
-                        return self.error(link.span(), format!("road {:?} is not defined ({known})", link.get_ref()));
-                    }
-                },
-                None if kind == ElementKind::Tire => {
-                    return self.error(e.name.span(), format!("tire {name} rests on no road: add road = \"<one of the [[roads]]>\""));
+    /// An `[[elements]]` entry with its road link and geometry.
+    fn element(&self, e: &ElementEntry, made: ElementParameters, roads: &[Road], scope: &Scope) -> Result<Element> {
+        let ElementParameters { name, kind, label, stiffness, damping } = made;
+        let road = match &e.road {
+            Some(link) => match roads.iter().position(|r| r.name == *link.get_ref()) {
+                Some(r) => Some(r),
+                None => {
+                    let known = if roads.is_empty() {
+                        "the model has no [[roads]]".to_string()
+                    } else {
+                        format!("roads: {}", list(roads.iter().map(|r| &r.name)))
+                    };
+                    return self.error(link.span(), format!("road {:?} is not defined ({known})", link.get_ref()));
                 }
-                None => None,
-            };
-            elements.push(Element { name, label, kind, geometry: geometry(&e.geometry)?, road, stiffness, damping });
-        }
+            },
+            None if kind == ElementKind::Tire => {
+                return self.error(e.name.span(), format!("tire {name} rests on no road: add road = \"<one of the [[roads]]>\""));
+            }
+            None => None,
+        };
+        Ok(Element { name, label, kind, geometry: self.geometry(&e.geometry, scope)?, road, stiffness, damping })
+    }
+
+    /// Every road carries an element and every coordinate is held by one.
+    fn check_links(&self, file: &File, coordinates: &[Coordinate], roads: &[Road], elements: &[Element]) -> Result<()> {
         for (r, road) in roads.iter().enumerate() {
             if !elements.iter().any(|e| e.road == Some(r)) {
                 return self.error(
@@ -461,34 +561,14 @@ impl Builder<'_> {
                 );
             }
         }
+        Ok(())
+    }
 
-        let mut points = Vec::new();
-        for p in &file.points {
-            let name = self.name(&p.name, "point")?;
-            let label = p.label.clone().unwrap_or_else(|| label_of(&name));
-            points.push(Point { name, label, geometry: geometry(&p.geometry)? });
-        }
-
-        let mut model = Model {
-            name: name.clone(),
-            description: file.description.clone(),
-            source: file.source.clone(),
-            coordinates,
-            parameters,
-            elements,
-            roads,
-            points,
-            feedback: Vec::new(),
-            alpha,
-            beta,
-            states: Vec::new(),
-            inputs: Vec::new(),
-            outputs: Vec::new(),
-        };
-        model.derive_signals();
-        self.check_names(&model, &file, &spans)?;
-        let notes = self.check_system(&model, &file)?;
-        Ok(Loaded { model, notes })
+    /// A `[[points]]` entry.
+    fn point(&self, p: &PointEntry, scope: &Scope) -> Result<Point> {
+        let name = self.name(&p.name, "point")?;
+        let label = p.label.clone().unwrap_or_else(|| label_of(&name));
+        Ok(Point { name, label, geometry: self.geometry(&p.geometry, scope)? })
     }
 
     /// Every variable name the model will have is unique (the FMU's own names included).

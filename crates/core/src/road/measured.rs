@@ -132,16 +132,50 @@ enum SectionAt {
     Number(usize),
 }
 
+/// How a data record is laid out: an L (long) record starts on a new line and fills whole
+/// lines; fields are `width` characters (10 for single, 20 for double precision).
+#[derive(Clone, Copy)]
+struct DataLayout {
+    long: bool,
+    width: usize,
+}
+
+/// What the header blocks before the `$$$$` line define.
+#[derive(Default)]
+struct Header {
+    /// The `$ROAD_CRG` values: key in upper case, value and line.
+    values: Vec<(String, f64, usize)>,
+    layout: Option<DataLayout>,
+    /// The `D:` channels, in the order of a record's fields.
+    channels: Vec<Channel>,
+    /// The reference line's `u` of a `U:` channel, not in the records.
+    independent: Option<Grid>,
+}
+
+/// A data record's values and the line it starts on.
+type Record = (Vec<f64>, usize);
+
 fn crg(path: &Path, text: &str) -> Result<Measured> {
     let lines: Vec<&str> = text.lines().collect();
+    let (header, data_start) = header(path, &lines)?;
+    let data_start = data_start.ok_or_else(|| at(path, lines.len(), "no $$$$ line before the data records"))?;
+    let layout = header.layout.ok_or_else(|| at(path, data_start, "no #:LRFI (or LDFI, KRFI, KDFI) layout in $KD_Definition"))?;
+    let sections = header.sections(path, data_start)?;
+    let records = records(path, &lines, data_start, layout, header.channels.len())?;
+    let distances = header.distances(path, data_start, &records)?;
+    let lateral = sections.iter().map(|s| s.0).collect();
+    let sections = sections.iter().map(|&(_, c)| records.iter().map(|r| r.0[c]).collect()).collect();
+    Ok(Measured { distances, lateral: Some(lateral), sections })
+}
+
+/// The header blocks, and the index of the first line after `$$$$` if there is one.
+fn header(path: &Path, lines: &[&str]) -> Result<(Header, Option<usize>)> {
+    let mut header = Header::default();
     let mut block = "";
-    let mut values: Vec<(String, f64, usize)> = Vec::new();
-    let (mut format, mut channels, mut data_start, mut independent) = (None, Vec::new(), None, None);
     for (k, raw) in lines.iter().enumerate() {
         let line = k + 1;
         if raw.starts_with("$$$$") {
-            data_start = Some(k + 1);
-            break;
+            return Ok((header, Some(k + 1)));
         }
         if raw.starts_with('$') {
             block = raw.strip_prefix('$').and_then(|b| b.split_whitespace().next()).unwrap_or("");
@@ -153,84 +187,34 @@ fn crg(path: &Path, text: &str) -> Result<Measured> {
             continue;
         }
         match block.to_ascii_uppercase().as_str() {
-            "ROAD_CRG" => {
-                let (key, value) = content
-                    .split_once('=')
-                    .ok_or_else(|| at(path, line, format!("expected KEY = VALUE in $ROAD_CRG, found {content:?}")))?;
-                let value: f64 = value
-                    .trim()
-                    .parse()
-                    .ok()
-                    .filter(|v: &f64| v.is_finite())
-                    .ok_or_else(|| at(path, line, format!("{:?} is not a finite number", value.trim())))?;
-                values.push((key.trim().to_ascii_uppercase(), value, line));
-            }
-            "KD_DEFINITION" => {
-                if let Some(code) = content.strip_prefix("#:") {
-                    let code = code.trim().get(..4).unwrap_or(code.trim()).to_ascii_uppercase();
-                    format = Some(match code.as_str() {
-                        "LRFI" => (true, 10),
-                        "LDFI" => (true, 20),
-                        "KRFI" => (false, 10),
-                        "KDFI" => (false, 20),
-                        other => {
-                            return Err(at(
-                                path,
-                                line,
-                                format!("data layout #:{other} is not read: use the formatted text layouts LRFI, LDFI, KRFI or KDFI"),
-                            ));
-                        }
-                    });
-                } else if let Some(definition) = content.strip_prefix("D:") {
-                    channels.push(channel(path, line, definition)?);
-                } else if let Some(definition) = content.strip_prefix("U:") {
-                    independent = Some(uniform(path, line, definition)?);
-                } else {
-                    return Err(at(
-                        path,
-                        line,
-                        format!("expected #:LAYOUT, D:channel,unit or U:channel,unit,start,increment in $KD_Definition, found {content:?}"),
-                    ));
-                }
-            }
+            "ROAD_CRG" => header.values.push(road_value(path, line, content)?),
+            "KD_DEFINITION" => header.define(path, line, content)?,
             "ROAD_CRG_MODS" | "ROAD_CRG_OPTS" | "ROAD_CRG_FILE" | "ROAD_CRG_MPRO" => {
                 return Err(at(path, line, format!("the ${block} block is not supported: give the final elevations")));
             }
             _ => {}
         }
     }
-    let data_start = data_start.ok_or_else(|| at(path, lines.len(), "no $$$$ line before the data records"))?;
-    let (long, width) = format.ok_or_else(|| at(path, data_start, "no #:LRFI (or LDFI, KRFI, KDFI) layout in $KD_Definition"))?;
-    let value = |key: &str| values.iter().find(|(k, _, _)| k == key).map(|(_, v, l)| (*v, *l));
-    // Lateral positions of the long sections, ascending, and their columns.
-    let mut sections: Vec<(f64, usize)> = Vec::new();
-    for (column, c) in channels.iter().enumerate() {
-        if let Channel::Section(at_v) = c {
-            let v = match at_v {
-                SectionAt::Position(v) => *v,
-                SectionAt::Number(n) => {
-                    let right = value("LONG_SECTION_V_RIGHT")
-                        .ok_or_else(|| at(path, data_start, "numbered long sections need LONG_SECTION_V_RIGHT"))?
-                        .0;
-                    let increment = value("LONG_SECTION_V_INCREMENT")
-                        .ok_or_else(|| at(path, data_start, "numbered long sections need LONG_SECTION_V_INCREMENT"))?
-                        .0;
-                    right + (*n as f64 - 1.0) * increment
-                }
-            };
-            sections.push((v, column));
-        }
-    }
-    if sections.is_empty() {
-        return Err(at(path, data_start, "no long section (D:long section ...) is defined"));
-    }
-    sections.sort_by(|a, b| a.0.total_cmp(&b.0));
-    if sections.windows(2).any(|w| w[1].0 <= w[0].0) {
-        return Err(at(path, data_start, "two long sections share a lateral position"));
-    }
-    // Records: fixed-width fields; a long (L) record starts on a new line.
-    let fields = channels.len();
-    let mut records: Vec<(Vec<f64>, usize)> = Vec::new();
+    Ok((header, None))
+}
+
+/// A `KEY = VALUE` line of `$ROAD_CRG`.
+fn road_value(path: &Path, line: usize, content: &str) -> Result<(String, f64, usize)> {
+    let (key, value) =
+        content.split_once('=').ok_or_else(|| at(path, line, format!("expected KEY = VALUE in $ROAD_CRG, found {content:?}")))?;
+    let value: f64 = value
+        .trim()
+        .parse()
+        .ok()
+        .filter(|v: &f64| v.is_finite())
+        .ok_or_else(|| at(path, line, format!("{:?} is not a finite number", value.trim())))?;
+    Ok((key.trim().to_ascii_uppercase(), value, line))
+}
+
+/// The data records after `$$$$`, `fields` values each; at least two.
+fn records(path: &Path, lines: &[&str], data_start: usize, layout: DataLayout, fields: usize) -> Result<Vec<Record>> {
+    let DataLayout { long, width } = layout;
+    let mut records: Vec<Record> = Vec::new();
     let mut pending: Vec<f64> = Vec::new();
     let mut record_line = data_start + 1;
     for (k, raw) in lines.iter().enumerate().skip(data_start) {
@@ -274,27 +258,102 @@ fn crg(path: &Path, text: &str) -> Result<Measured> {
     if records.len() < 2 {
         return Err(at(path, lines.len(), "a profile needs at least two records"));
     }
-    let distance_column = channels.iter().position(|c| matches!(c, Channel::Distance));
-    let distances = match (distance_column, independent) {
-        (_, Some(grid)) => grid,
-        (Some(c), None) => {
-            let d: Vec<f64> = records.iter().map(|r| r.0[c]).collect();
-            let record_lines: Vec<usize> = records.iter().map(|r| r.1).collect();
-            check_rising(path, &d, &record_lines)?;
-            Grid::Listed(d)
+    Ok(records)
+}
+
+impl Header {
+    /// A line of `$KD_Definition`: the data layout or a channel.
+    fn define(&mut self, path: &Path, line: usize, content: &str) -> Result<()> {
+        if let Some(code) = content.strip_prefix("#:") {
+            let code = code.trim().get(..4).unwrap_or(code.trim()).to_ascii_uppercase();
+            let (long, width) = match code.as_str() {
+                "LRFI" => (true, 10),
+                "LDFI" => (true, 20),
+                "KRFI" => (false, 10),
+                "KDFI" => (false, 20),
+                other => {
+                    return Err(at(
+                        path,
+                        line,
+                        format!("data layout #:{other} is not read: use the formatted text layouts LRFI, LDFI, KRFI or KDFI"),
+                    ));
+                }
+            };
+            self.layout = Some(DataLayout { long, width });
+        } else if let Some(definition) = content.strip_prefix("D:") {
+            self.channels.push(channel(path, line, definition)?);
+        } else if let Some(definition) = content.strip_prefix("U:") {
+            self.independent = Some(uniform(path, line, definition)?);
+        } else {
+            return Err(at(
+                path,
+                line,
+                format!("expected #:LAYOUT, D:channel,unit or U:channel,unit,start,increment in $KD_Definition, found {content:?}"),
+            ));
         }
-        (None, None) => {
-            let (spacing, line) = value("REFERENCE_LINE_INCREMENT")
-                .ok_or_else(|| at(path, data_start, "no reference line u channel and no REFERENCE_LINE_INCREMENT"))?;
-            if !(spacing.is_finite() && spacing > 0.0) {
-                return Err(at(path, line, format!("REFERENCE_LINE_INCREMENT = {spacing} must be > 0")));
+        Ok(())
+    }
+
+    /// A `$ROAD_CRG` value and its line.
+    fn value(&self, key: &str) -> Option<(f64, usize)> {
+        self.values.iter().find(|(k, _, _)| k == key).map(|(_, v, l)| (*v, *l))
+    }
+
+    /// The lateral positions of the long sections, ascending, with their fields in a record.
+    fn sections(&self, path: &Path, data_start: usize) -> Result<Vec<(f64, usize)>> {
+        let mut sections: Vec<(f64, usize)> = Vec::new();
+        for (column, c) in self.channels.iter().enumerate() {
+            if let Channel::Section(at_v) = c {
+                let v = match at_v {
+                    SectionAt::Position(v) => *v,
+                    SectionAt::Number(n) => {
+                        let right = self
+                            .value("LONG_SECTION_V_RIGHT")
+                            .ok_or_else(|| at(path, data_start, "numbered long sections need LONG_SECTION_V_RIGHT"))?
+                            .0;
+                        let increment = self
+                            .value("LONG_SECTION_V_INCREMENT")
+                            .ok_or_else(|| at(path, data_start, "numbered long sections need LONG_SECTION_V_INCREMENT"))?
+                            .0;
+                        right + (*n as f64 - 1.0) * increment
+                    }
+                };
+                sections.push((v, column));
             }
-            Grid::Uniform { start: value("REFERENCE_LINE_START_U").map_or(0.0, |v| v.0), spacing }
         }
-    };
-    let lateral = sections.iter().map(|s| s.0).collect();
-    let sections = sections.iter().map(|&(_, c)| records.iter().map(|r| r.0[c]).collect()).collect();
-    Ok(Measured { distances, lateral: Some(lateral), sections })
+        if sections.is_empty() {
+            return Err(at(path, data_start, "no long section (D:long section ...) is defined"));
+        }
+        sections.sort_by(|a, b| a.0.total_cmp(&b.0));
+        if sections.windows(2).any(|w| w[1].0 <= w[0].0) {
+            return Err(at(path, data_start, "two long sections share a lateral position"));
+        }
+        Ok(sections)
+    }
+
+    /// The distances along the reference line: a `U:` channel's, the records' `u` field's, or
+    /// the uniform grid of `REFERENCE_LINE_INCREMENT`.
+    fn distances(&self, path: &Path, data_start: usize, records: &[Record]) -> Result<Grid> {
+        let distance_column = self.channels.iter().position(|c| matches!(c, Channel::Distance));
+        match (distance_column, &self.independent) {
+            (_, Some(grid)) => Ok(grid.clone()),
+            (Some(c), None) => {
+                let d: Vec<f64> = records.iter().map(|r| r.0[c]).collect();
+                let record_lines: Vec<usize> = records.iter().map(|r| r.1).collect();
+                check_rising(path, &d, &record_lines)?;
+                Ok(Grid::Listed(d))
+            }
+            (None, None) => {
+                let (spacing, line) = self
+                    .value("REFERENCE_LINE_INCREMENT")
+                    .ok_or_else(|| at(path, data_start, "no reference line u channel and no REFERENCE_LINE_INCREMENT"))?;
+                if !(spacing.is_finite() && spacing > 0.0) {
+                    return Err(at(path, line, format!("REFERENCE_LINE_INCREMENT = {spacing} must be > 0")));
+                }
+                Ok(Grid::Uniform { start: self.value("REFERENCE_LINE_START_U").map_or(0.0, |v| v.0), spacing })
+            }
+        }
+    }
 }
 
 /// A `U:` channel, the reference line's `u` given by its start and increment rather than in the

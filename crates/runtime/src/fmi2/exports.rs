@@ -8,7 +8,7 @@
 //! `fmi2Instantiate` of this library; an array argument of length `n > 0` points to `n` valid
 //! elements for the duration of the call (writable where the function writes them); a string
 //! is NUL-terminated; an FMU state is NULL or one this instance returned. [`In`], [`Out`] and
-//! [`instance`] are the only places that turn such pointers into references; everything past
+//! [`Instance::of`] are the only places that turn such pointers into references; everything past
 //! them is safe code. NULL arrays of non-zero length, NULL strings and FMU states this
 //! instance did not make are detected and refused (see [`crate::ffi`]).
 
@@ -20,59 +20,16 @@ use std::panic::catch_unwind;
 
 use super::instance::Instance;
 use super::sequence::{
-    ANY_LIVE, Allowed, CANCELING, CONTINUOUS, EVENT, EVENT_OR_CONTINUOUS, FREEABLE, GETTABLE, INITIALIZING, INPUT_DERIVATIVES,
-    INSTANTIATED, MODEL_GETTABLE, NOMINALS, OUTPUT_DERIVATIVES, SETTABLE, STATUS, STEPPING, TERMINABLE,
+    ANY_LIVE, CANCELING, CONTINUOUS, EVENT, EVENT_OR_CONTINUOUS, FREEABLE, GETTABLE, INITIALIZING, INPUT_DERIVATIVES, INSTANTIATED,
+    MODEL_GETTABLE, NOMINALS, OUTPUT_DERIVATIVES, SETTABLE, STATUS, STEPPING, State, TERMINABLE,
 };
 use super::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2Discard, fmi2Error, fmi2EventInfo, fmi2FMUstate, fmi2False,
-    fmi2Integer, fmi2LastSuccessfulTime, fmi2OK, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Terminated, fmi2Type,
-    fmi2ValueReference,
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2Discard, fmi2EventInfo, fmi2FMUstate, fmi2False, fmi2Integer,
+    fmi2LastSuccessfulTime, fmi2OK, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Terminated, fmi2Type, fmi2ValueReference,
 };
 use crate::ffi::{In, Out, text, texts};
 use crate::fmu::logger::Category;
-use ridefmu_core::error::{Error, Result};
-
-/// The instance behind a component; `None` for NULL.
-fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    // SAFETY: the module's contract: a non-NULL component is a live instance of ours, used by
-    // one thread at a time.
-    unsafe { c.cast::<Instance>().as_mut() }
-}
-
-/// Runs `body` on the instance behind `c`; a NULL component is an error that cannot be
-/// logged (there is no logger to log it with).
-#[inline(always)]
-fn with(
-    c: fmi2Component,
-    function: &str,
-    allowed: Allowed,
-    arguments: impl FnOnce() -> String,
-    body: impl FnOnce(&mut Instance) -> Result<fmi2Status>,
-) -> fmi2Status {
-    match instance(c) {
-        Some(instance) => instance.call(function, allowed, arguments, body),
-        None => fmi2Error,
-    }
-}
-
-/// A master's per-step call: `fast` first (see [`Instance::fast`]), `general` where it leaves
-/// the call. The general path is a function of its own, out of line, with the export's
-/// arguments; `extern "C"`, so that it cannot unwind (it catches its body's panics, and
-/// anything else aborts there as it would out of the export): the fast path then ends in a
-/// jump to it and keeps a small frame.
-#[inline(always)]
-fn with_fast(
-    c: fmi2Component,
-    function: &str,
-    allowed: Allowed,
-    fast: impl FnOnce(&mut Instance) -> bool,
-    general: impl FnOnce() -> fmi2Status,
-) -> fmi2Status {
-    match instance(c).and_then(|instance| instance.fast(function, allowed, fast)) {
-        Some(status) => status,
-        None => general(),
-    }
-}
+use ridefmu_core::error::Result;
 
 fn boolean(b: fmi2Boolean) -> bool {
     b != fmi2False
@@ -97,7 +54,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2SetDebugLogging",
         ANY_LIVE,
@@ -137,7 +94,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if c.is_null() {
         return;
     }
-    with(c, "fmi2FreeInstance", FREEABLE, String::new, |_| Ok(fmi2OK));
+    Instance::with(c, "fmi2FreeInstance", FREEABLE, String::new, |_| Ok(()));
     // SAFETY: the module's contract: `c` came from `Box::into_raw` in fmi2Instantiate and is
     // not used after this call.
     drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
@@ -158,43 +115,43 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
         )
     };
     // The tolerance is accepted and unused: stepping is exact.
-    with(c, "fmi2SetupExperiment", INSTANTIATED, arguments, |i| i.setup_experiment(startTime, boolean(stopTimeDefined).then_some(stopTime)))
+    Instance::with(c, "fmi2SetupExperiment", INSTANTIATED, arguments, |i| i.start(startTime, boolean(stopTimeDefined).then_some(stopTime)))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2EnterInitializationMode", INSTANTIATED, String::new, Instance::enter_initialization_mode)
+    Instance::with(c, "fmi2EnterInitializationMode", INSTANTIATED, String::new, |i| i.enter(State::InitializationMode))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2ExitInitializationMode", INITIALIZING, String::new, Instance::exit_initialization_mode)
+    Instance::with(c, "fmi2ExitInitializationMode", INITIALIZING, String::new, Instance::exit_initialization_mode)
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2Terminate", TERMINABLE, String::new, Instance::terminate)
+    Instance::with(c, "fmi2Terminate", TERMINABLE, String::new, |i| i.enter(State::Terminated))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2Reset", ANY_LIVE, String::new, Instance::reset)
+    Instance::with(c, "fmi2Reset", ANY_LIVE, String::new, Instance::reset)
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
     let fast = |i: &mut Instance| In(vr).array(nvr).zip(Out(value).array(nvr)).is_some_and(|(vrs, values)| i.get_outputs(vrs, values));
-    with_fast(c, "fmi2GetReal", GETTABLE, fast, || get_real(c, vr, nvr, value))
+    Instance::with_fast(c, "fmi2GetReal", GETTABLE, fast, || get_real(c, vr, nvr, value))
 }
 
 #[inline(never)]
 extern "C" fn get_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetReal",
         GETTABLE,
         move || format!("nvr={nvr}"),
-        |i| i.get_real(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?),
+        |i| i.get_reals(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?),
     )
 }
 
@@ -205,12 +162,12 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetInteger",
         GETTABLE,
         move || format!("nvr={nvr}"),
-        |i| i.get_integer(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?),
+        |i| i.get_integers(In(vr).slice(nvr, "vr")?, Out(value).slice(nvr, "value")?),
     )
 }
 
@@ -221,7 +178,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetBoolean",
         GETTABLE,
@@ -235,20 +192,14 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetString",
         GETTABLE,
         move || format!("nvr={nvr}"),
         |i| {
             let out = Out(value).slice(nvr, "value")?;
-            let strings = i.get_string(In(vr).slice(nvr, "vr")?)?;
-            // The unit keeps its strings NUL-terminated, so the pointers stay valid until its
-            // next call, as the standard asks.
-            for (out, s) in out.iter_mut().zip(strings) {
-                *out = s.as_ptr().cast();
-            }
-            Ok(fmi2OK)
+            i.get_strings(In(vr).slice(nvr, "vr")?, out)
         },
     )
 }
@@ -256,12 +207,18 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
     let fast = |i: &mut Instance| In(vr).array(nvr).zip(In(value).array(nvr)).is_some_and(|(vrs, values)| i.set_inputs(vrs, values));
-    with_fast(c, "fmi2SetReal", SETTABLE, fast, || set_real(c, vr, nvr, value))
+    Instance::with_fast(c, "fmi2SetReal", SETTABLE, fast, || set_real(c, vr, nvr, value))
 }
 
 #[inline(never)]
 extern "C" fn set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    with(c, "fmi2SetReal", SETTABLE, move || format!("nvr={nvr}"), |i| i.set_real(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?))
+    Instance::with(
+        c,
+        "fmi2SetReal",
+        SETTABLE,
+        move || format!("nvr={nvr}"),
+        |i| i.set_reals(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?),
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -271,12 +228,12 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2SetInteger",
         SETTABLE,
         move || format!("nvr={nvr}"),
-        |i| i.set_integer(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?),
+        |i| i.set_integers(In(vr).slice(nvr, "vr")?, In(value).slice(nvr, "value")?),
     )
 }
 
@@ -287,7 +244,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2SetBoolean",
         SETTABLE,
@@ -306,7 +263,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2SetString",
         SETTABLE,
@@ -315,29 +272,29 @@ pub unsafe extern "C" fn fmi2SetString(
             let vrs = In(vr).slice(nvr, "vr")?;
             let values = texts(value, nvr, "value")?;
             let values: Vec<Option<&str>> = values.iter().map(|s| s.as_deref()).collect();
-            i.set_string(vrs, &values)
+            i.set_strings(vrs, &values)
         },
     )
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    with(c, "fmi2GetFMUstate", ANY_LIVE, String::new, |i| i.get_state(Out(FMUstate).get("FMUstate")?))
+    Instance::with(c, "fmi2GetFMUstate", ANY_LIVE, String::new, |i| i.get_state(Out(FMUstate).get("FMUstate")?))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    with(c, "fmi2SetFMUstate", ANY_LIVE, String::new, |i| i.set_state(FMUstate))
+    Instance::with(c, "fmi2SetFMUstate", ANY_LIVE, String::new, |i| i.set_state(FMUstate))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    with(c, "fmi2FreeFMUstate", ANY_LIVE, String::new, |i| i.free_state(Out(FMUstate).get("FMUstate")?))
+    Instance::with(c, "fmi2FreeFMUstate", ANY_LIVE, String::new, |i| i.free_state(Out(FMUstate).get("FMUstate")?))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    with(c, "fmi2SerializedFMUstateSize", ANY_LIVE, String::new, |i| {
+    Instance::with(c, "fmi2SerializedFMUstateSize", ANY_LIVE, String::new, |i| {
         let size = Out(size).get("size")?;
         *size = i.serialize_state(FMUstate)?.len();
         Ok(fmi2OK)
@@ -351,22 +308,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2SerializeFMUstate",
         ANY_LIVE,
         move || format!("size={size}"),
-        |i| {
-            let bytes = i.serialize_state(FMUstate)?;
-            if size < bytes.len() {
-                return Err(Error::Invalid(format!(
-                    "size = {size} is too small: the state takes {} bytes (fmi2SerializedFMUstateSize)",
-                    bytes.len()
-                )));
-            }
-            Out(serializedState.cast::<u8>()).slice(bytes.len(), "serializedState")?.copy_from_slice(&bytes);
-            Ok(fmi2OK)
-        },
+        |i| i.serialize_state_into(FMUstate, Out(serializedState.cast::<u8>()), size, "fmi2SerializedFMUstateSize"),
     )
 }
 
@@ -377,7 +324,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2DeSerializeFMUstate",
         ANY_LIVE,
@@ -399,7 +346,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetDirectionalDerivative",
         GETTABLE,
@@ -409,7 +356,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
             let knowns = In(vKnown_ref).slice(nKnown, "vKnown_ref")?;
             let dv_known = In(dvKnown).slice(nKnown, "dvKnown")?;
             let dv_unknown = Out(dvUnknown).slice(nUnknown, "dvUnknown")?;
-            i.directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+            i.directional(unknowns, knowns, dv_known, dv_unknown)
         },
     )
 }
@@ -424,7 +371,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2SetRealInputDerivatives",
         INPUT_DERIVATIVES,
@@ -441,12 +388,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetRealOutputDerivatives",
         OUTPUT_DERIVATIVES,
         move || format!("nvr={nvr}"),
-        |i| i.get_output_derivatives(In(vr).slice(nvr, "vr")?, In(order).slice(nvr, "order")?, Out(value).slice(nvr, "value")?),
+        |i| i.output_derivatives(In(vr).slice(nvr, "vr")?, In(order).slice(nvr, "order")?, Out(value).slice(nvr, "value")?),
     )
 }
 
@@ -457,8 +404,8 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    let fast = |i: &mut Instance| i.step(currentCommunicationPoint, communicationStepSize);
-    with_fast(c, "fmi2DoStep", STEPPING, fast, || {
+    let fast = |i: &mut Instance| i.try_step(currentCommunicationPoint, communicationStepSize);
+    Instance::with_fast(c, "fmi2DoStep", STEPPING, fast, || {
         do_step(c, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint)
     })
 }
@@ -475,13 +422,13 @@ extern "C" fn do_step(
             "currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize}, noSetFMUStatePriorToCurrentPoint={noSetFMUStatePriorToCurrentPoint}"
         )
     };
-    with(c, "fmi2DoStep", STEPPING, arguments, |i| i.do_step(currentCommunicationPoint, communicationStepSize))
+    Instance::with(c, "fmi2DoStep", STEPPING, arguments, |i| i.do_step(currentCommunicationPoint, communicationStepSize))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // Only an asynchronous step in progress can be canceled; this FMU has none.
-    with(c, "fmi2CancelStep", CANCELING, String::new, |_| Ok(fmi2OK))
+    Instance::with(c, "fmi2CancelStep", CANCELING, String::new, |_| Ok(fmi2OK))
 }
 
 /// A status this synchronous FMU cannot provide: `fmi2Discard`, as the standard asks.
@@ -496,7 +443,7 @@ fn no_such_status(i: &Instance, function: &str, kind: fmi2StatusKind) -> Result<
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetStatus",
         STATUS,
@@ -510,7 +457,7 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetRealStatus",
         STATUS,
@@ -528,7 +475,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetIntegerStatus",
         STATUS,
@@ -542,7 +489,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKin
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetBooleanStatus",
         STATUS,
@@ -561,7 +508,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetStringStatus",
         STATUS,
@@ -577,12 +524,12 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2EnterEventMode", EVENT_OR_CONTINUOUS, String::new, Instance::enter_event_mode)
+    Instance::with(c, "fmi2EnterEventMode", EVENT_OR_CONTINUOUS, String::new, |i| i.enter(State::EventMode))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, fmi2eventInfo: *mut fmi2EventInfo) -> fmi2Status {
-    with(c, "fmi2NewDiscreteStates", EVENT, String::new, |_| {
+    Instance::with(c, "fmi2NewDiscreteStates", EVENT, String::new, |_| {
         // A purely continuous model: no discrete states, no events, nothing to iterate.
         *Out(fmi2eventInfo).get("fmi2eventInfo")? = fmi2EventInfo::default();
         Ok(fmi2OK)
@@ -591,7 +538,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, fmi2eventInfo: 
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2EnterContinuousTimeMode", EVENT, String::new, Instance::enter_continuous_time_mode)
+    Instance::with(c, "fmi2EnterContinuousTimeMode", EVENT, String::new, |i| i.enter(State::ContinuousTimeMode))
 }
 
 #[unsafe(no_mangle)]
@@ -601,7 +548,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     enterEventMode: *mut fmi2Boolean,
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with(c, "fmi2CompletedIntegratorStep", CONTINUOUS, String::new, |_| {
+    Instance::with(c, "fmi2CompletedIntegratorStep", CONTINUOUS, String::new, |_| {
         *Out(enterEventMode).get("enterEventMode")? = fmi2False;
         *Out(terminateSimulation).get("terminateSimulation")? = fmi2False;
         Ok(fmi2OK)
@@ -610,17 +557,17 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    with(c, "fmi2SetTime", EVENT_OR_CONTINUOUS, move || format!("time={time}"), |i| i.set_time(time))
+    Instance::with(c, "fmi2SetTime", EVENT_OR_CONTINUOUS, move || format!("time={time}"), |i| i.set_time(time))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
-    with(c, "fmi2SetContinuousStates", CONTINUOUS, move || format!("nx={nx}"), |i| i.set_continuous_states(In(x).slice(nx, "x")?))
+    Instance::with(c, "fmi2SetContinuousStates", CONTINUOUS, move || format!("nx={nx}"), |i| i.set_continuous_states(In(x).slice(nx, "x")?))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetDerivatives",
         MODEL_GETTABLE,
@@ -631,23 +578,29 @@ pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut 
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetEventIndicators",
         MODEL_GETTABLE,
         move || format!("ni={ni}"),
-        |i| i.get_event_indicators(Out(eventIndicators).slice(ni, "eventIndicators")?),
+        |i| i.get_event_indicators(Out(eventIndicators).slice(ni, "eventIndicators")?.len()),
     )
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
-    with(c, "fmi2GetContinuousStates", MODEL_GETTABLE, move || format!("nx={nx}"), |i| i.get_continuous_states(Out(x).slice(nx, "x")?))
+    Instance::with(
+        c,
+        "fmi2GetContinuousStates",
+        MODEL_GETTABLE,
+        move || format!("nx={nx}"),
+        |i| i.get_continuous_states(Out(x).slice(nx, "x")?),
+    )
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
-    with(
+    Instance::with(
         c,
         "fmi2GetNominalsOfContinuousStates",
         NOMINALS,

@@ -12,7 +12,7 @@
 //! instantiate function of this library; an array argument of length `n > 0` points to `n`
 //! valid elements for the duration of the call (writable where the function writes them); a
 //! string is NUL-terminated; an FMU state is NULL or one this instance returned; callbacks
-//! stay callable for the lifetime of the instance. [`crate::ffi`] and [`instance_of`] are the only
+//! stay callable for the lifetime of the instance. [`crate::ffi`] and [`Instance::of`] are the only
 //! places that turn such pointers into references; everything past them is safe code. NULL
 //! arrays of non-zero length, NULL strings and FMU states this instance did not make are
 //! detected and refused.
@@ -34,47 +34,9 @@ use super::*;
 use crate::ffi::{In, Out, text, texts};
 use ridefmu_core::error::Result;
 
-/// The instance behind a handle; `None` for NULL.
-fn instance_of<'a>(c: fmi3Instance) -> Option<&'a mut Instance> {
-    // SAFETY: the module's contract: a non-NULL instance is a live instance of ours, used by
-    // one thread at a time and, while the importer's intermediate-update callback runs, only
-    // through the handle the importer calls back with (fmi3DoStep holds no reference then).
-    unsafe { c.cast::<Instance>().as_mut() }
-}
-
-/// Runs `body` on the instance behind `c` and answers its status; a NULL instance is an error
-/// that cannot be logged (there is no logger to log it with).
-#[inline(always)]
-fn with(
-    c: fmi3Instance,
-    function: &str,
-    allowed: Allowed,
-    arguments: impl FnOnce() -> String,
-    body: impl FnOnce(&mut Instance) -> Result<()>,
-) -> fmi3Status {
-    match instance_of(c) {
-        Some(instance) => instance.call(function, allowed, arguments, body).map_or_else(|status| status, |()| fmi3OK),
-        None => fmi3Error,
-    }
-}
-
-/// A master's per-step call: `fast` first (see [`Instance::fast`]), `general` where it leaves
-/// the call. The general path is a function of its own, out of line, with the export's
-/// arguments; `extern "C"`, so that it cannot unwind (it catches its body's panics, and
-/// anything else aborts there as it would out of the export): the fast path then ends in a
-/// jump to it and keeps a small frame.
-#[inline(always)]
-fn with_fast(
-    c: fmi3Instance,
-    function: &str,
-    allowed: Allowed,
-    fast: impl FnOnce(&mut Instance) -> bool,
-    general: impl FnOnce() -> fmi3Status,
-) -> fmi3Status {
-    match instance_of(c).and_then(|instance| instance.fast(function, allowed, fast)) {
-        Some(status) => status,
-        None => general(),
-    }
+/// The body of a function of a capability these FMUs do not have.
+fn refuse(why: &str) -> Result<()> {
+    Err(why.into())
 }
 
 // ---- Common functions -------------------------------------------------------------------
@@ -91,7 +53,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     nCategories: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3SetDebugLogging",
         ANY_LIVE,
@@ -205,7 +167,7 @@ pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
     }
     // Refused, and the instance kept, while its own fmi3DoStep waits for the importer's
     // intermediate-update callback to return.
-    if with(c, "fmi3FreeInstance", FREEABLE, String::new, |_| Ok(())) == fmi3OK {
+    if Instance::with(c, "fmi3FreeInstance", FREEABLE, String::new, |_| Ok(())) == fmi3OK {
         // SAFETY: the module's contract: `c` came from `Box::into_raw` in an instantiate
         // function and is not used after this call.
         drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
@@ -226,29 +188,29 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
             "toleranceDefined={toleranceDefined}, tolerance={tolerance}, startTime={startTime}, stopTimeDefined={stopTimeDefined}, stopTime={stopTime}"
         )
     };
-    with(instance, "fmi3EnterInitializationMode", INSTANTIATED, arguments, |i| {
+    Instance::with(instance, "fmi3EnterInitializationMode", INSTANTIATED, arguments, |i| {
         i.enter_initialization_mode(toleranceDefined.then_some(tolerance), startTime, stopTimeDefined.then_some(stopTime))
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-    with(instance, "fmi3ExitInitializationMode", INITIALIZING, String::new, Instance::exit_initialization_mode)
+    Instance::with(instance, "fmi3ExitInitializationMode", INITIALIZING, String::new, Instance::exit_initialization_mode)
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-    with(instance, "fmi3EnterEventMode", ENTER_EVENT, String::new, |i| i.enter(State::EventMode))
+    Instance::with(instance, "fmi3EnterEventMode", ENTER_EVENT, String::new, |i| i.enter(State::EventMode))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    with(instance, "fmi3Terminate", TERMINABLE, String::new, |i| i.enter(State::Terminated))
+    Instance::with(instance, "fmi3Terminate", TERMINABLE, String::new, |i| i.enter(State::Terminated))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    with(instance, "fmi3Reset", ANY_LIVE, String::new, Instance::reset)
+    Instance::with(instance, "fmi3Reset", ANY_LIVE, String::new, Instance::reset)
 }
 
 // ---- Getting and setting variable values ------------------------------------------------
@@ -262,7 +224,7 @@ fn scalars(
     n_values: usize,
     body: impl FnOnce(&mut Instance) -> Result<()>,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         c,
         function,
         allowed,
@@ -289,7 +251,9 @@ pub unsafe extern "C" fn fmi3GetFloat64(
                 .zip(Out(values).array(nValues))
                 .is_some_and(|(vrs, values)| i.get_outputs(vrs, values))
     };
-    with_fast(instance, "fmi3GetFloat64", GETTABLE, fast, || get_float64(instance, valueReferences, nValueReferences, values, nValues))
+    Instance::with_fast(instance, "fmi3GetFloat64", GETTABLE, fast, || {
+        get_float64(instance, valueReferences, nValueReferences, values, nValues)
+    })
 }
 
 #[inline(never)]
@@ -320,7 +284,9 @@ pub unsafe extern "C" fn fmi3SetFloat64(
                 .zip(In(values).array(nValues))
                 .is_some_and(|(vrs, values)| i.set_inputs(vrs, values))
     };
-    with_fast(instance, "fmi3SetFloat64", SETTABLE, fast, || set_float64(instance, valueReferences, nValueReferences, values, nValues))
+    Instance::with_fast(instance, "fmi3SetFloat64", SETTABLE, fast, || {
+        set_float64(instance, valueReferences, nValueReferences, values, nValues)
+    })
 }
 
 #[inline(never)]
@@ -372,13 +338,7 @@ pub unsafe extern "C" fn fmi3GetString(
 ) -> fmi3Status {
     scalars(instance, "fmi3GetString", GETTABLE, nValueReferences, nValues, |i| {
         let out = Out(values).slice(nValues, "values")?;
-        let strings = i.get_string(In(valueReferences).slice(nValueReferences, "valueReferences")?)?;
-        // The unit keeps its strings NUL-terminated, so the pointers stay valid until its
-        // next call, as the standard asks.
-        for (out, s) in out.iter_mut().zip(strings) {
-            *out = s.as_ptr();
-        }
-        Ok(())
+        i.get_string(In(valueReferences).slice(nValueReferences, "valueReferences")?, out)
     })
 }
 
@@ -471,7 +431,7 @@ pub unsafe extern "C" fn fmi3GetClock(
     nValueReferences: usize,
     values: *mut fmi3Clock,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3GetClock",
         CLOCKS,
@@ -490,7 +450,7 @@ pub unsafe extern "C" fn fmi3SetClock(
     nValueReferences: usize,
     values: *const fmi3Clock,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3SetClock",
         CLOCKS,
@@ -512,14 +472,14 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
     valueReference: fmi3ValueReference,
     nDependencies: *mut usize,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3GetNumberOfVariableDependencies",
         ANY_LIVE,
         move || format!("valueReference={valueReference}"),
         |_| {
             Out(nDependencies).get("nDependencies")?;
-            Err(NO_PER_ELEMENT.into())
+            refuse(NO_PER_ELEMENT)
         },
     )
 }
@@ -534,12 +494,12 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     _dependencyKinds: *mut fmi3DependencyKind,
     nDependencies: usize,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3GetVariableDependencies",
         ANY_LIVE,
         move || format!("dependent={dependent}, nDependencies={nDependencies}"),
-        |_| Err(NO_PER_ELEMENT.into()),
+        |_| refuse(NO_PER_ELEMENT),
     )
 }
 
@@ -547,22 +507,22 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    with(instance, "fmi3GetFMUState", ANY_LIVE, String::new, |i| i.get_state(Out(FMUState).get("FMUState")?))
+    Instance::with(instance, "fmi3GetFMUState", ANY_LIVE, String::new, |i| i.get_state(Out(FMUState).get("FMUState")?))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-    with(instance, "fmi3SetFMUState", ANY_LIVE, String::new, |i| i.set_state(FMUState))
+    Instance::with(instance, "fmi3SetFMUState", ANY_LIVE, String::new, |i| i.set_state(FMUState))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    with(instance, "fmi3FreeFMUState", ANY_LIVE, String::new, |i| i.free_state(Out(FMUState).get("FMUState")?))
+    Instance::with(instance, "fmi3FreeFMUState", ANY_LIVE, String::new, |i| i.free_state(Out(FMUState).get("FMUState")?))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(instance: fmi3Instance, FMUState: fmi3FMUState, size: *mut usize) -> fmi3Status {
-    with(instance, "fmi3SerializedFMUStateSize", ANY_LIVE, String::new, |i| {
+    Instance::with(instance, "fmi3SerializedFMUStateSize", ANY_LIVE, String::new, |i| {
         let size = Out(size).get("size")?;
         *size = i.serialize_state(FMUState)?.len();
         Ok(())
@@ -576,21 +536,12 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3SerializeFMUState",
         ANY_LIVE,
         move || format!("size={size}"),
-        |i| {
-            let bytes = i.serialize_state(FMUState)?;
-            if size < bytes.len() {
-                return Err(
-                    format!("size = {size} is too small: the state takes {} bytes (fmi3SerializedFMUStateSize)", bytes.len()).into()
-                );
-            }
-            Out(serializedState).slice(bytes.len(), "serializedState")?.copy_from_slice(&bytes);
-            Ok(())
-        },
+        |i| i.serialize_state_into(FMUState, Out(serializedState), size, "fmi3SerializedFMUStateSize"),
     )
 }
 
@@ -601,7 +552,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3DeserializeFMUState",
         ANY_LIVE,
@@ -625,7 +576,7 @@ fn partials(
     (seed, n_seed, sensitivity, n_sensitivity): (*const fmi3Float64, usize, *mut fmi3Float64, usize),
 ) -> fmi3Status {
     let arguments = move || format!("nUnknowns={n_unknowns}, nKnowns={n_knowns}, nSeed={n_seed}, nSensitivity={n_sensitivity}");
-    with(instance, function, PARTIALS, arguments, |i| {
+    Instance::with(instance, function, PARTIALS, arguments, |i| {
         let (seeds, sensitivities) = if adjoint { (n_unknowns, n_knowns) } else { (n_knowns, n_unknowns) };
         if n_seed != seeds || n_sensitivity != sensitivities {
             return Err(format!(
@@ -638,7 +589,11 @@ fn partials(
         let knowns = In(knowns).slice(n_knowns, "knowns")?;
         let seed = In(seed).slice(n_seed, "seed")?;
         let sensitivity = Out(sensitivity).slice(n_sensitivity, "sensitivity")?;
-        if adjoint { i.adjoint(unknowns, knowns, seed, sensitivity) } else { i.directional(unknowns, knowns, seed, sensitivity) }
+        if adjoint {
+            i.adjoint_derivative(unknowns, knowns, seed, sensitivity)
+        } else {
+            i.directional_derivative(unknowns, knowns, seed, sensitivity)
+        }
     })
 }
 
@@ -684,12 +639,12 @@ const NO_STRUCTURAL: &str = "this FMU has no structural parameters: there is no 
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    with(instance, "fmi3EnterConfigurationMode", CONFIGURABLE, String::new, |_| Err(NO_STRUCTURAL.into()))
+    Instance::with(instance, "fmi3EnterConfigurationMode", CONFIGURABLE, String::new, |_| refuse(NO_STRUCTURAL))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    with(instance, "fmi3ExitConfigurationMode", CONFIGURING, String::new, |_| Err(NO_STRUCTURAL.into()))
+    Instance::with(instance, "fmi3ExitConfigurationMode", CONFIGURING, String::new, |_| refuse(NO_STRUCTURAL))
 }
 
 /// Getters of clock timing: the arrays are checked, and any value reference is refused.
@@ -697,7 +652,7 @@ macro_rules! clock_timing {
     ($($function:ident($($array:ident: *mut $ty:ty),*);)*) => {$(
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $function(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, $($array: *mut $ty),*) -> fmi3Status {
-            with(instance, stringify!($function), CLOCK_TIMING, move || format!("nValueReferences={nValueReferences}"), |i| {
+            Instance::with(instance, stringify!($function), CLOCK_TIMING, move || format!("nValueReferences={nValueReferences}"), |i| {
                 $(Out($array).slice(nValueReferences, stringify!($array))?;)*
                 i.none_of(In(valueReferences).slice(nValueReferences, "valueReferences")?, "Clock")
             })
@@ -717,7 +672,7 @@ macro_rules! set_clock_timing {
     ($($function:ident($($array:ident: *const $ty:ty),*);)*) => {$(
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $function(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, $($array: *const $ty),*) -> fmi3Status {
-            with(instance, stringify!($function), CLOCK_TIMING, move || format!("nValueReferences={nValueReferences}"), |i| {
+            Instance::with(instance, stringify!($function), CLOCK_TIMING, move || format!("nValueReferences={nValueReferences}"), |i| {
                 $(In($array).slice(nValueReferences, stringify!($array))?;)*
                 i.none_of(In(valueReferences).slice(nValueReferences, "valueReferences")?, "Clock")
             })
@@ -735,7 +690,7 @@ set_clock_timing! {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
     // providesEvaluateDiscreteStates = false: the standard has the call ignored.
-    with(instance, "fmi3EvaluateDiscreteStates", EVENT, String::new, |_| Ok(()))
+    Instance::with(instance, "fmi3EvaluateDiscreteStates", EVENT, String::new, |_| Ok(()))
 }
 
 #[unsafe(no_mangle)]
@@ -748,7 +703,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     nextEventTimeDefined: *mut fmi3Boolean,
     nextEventTime: *mut fmi3Float64,
 ) -> fmi3Status {
-    with(instance, "fmi3UpdateDiscreteStates", EVENT, String::new, |_| {
+    Instance::with(instance, "fmi3UpdateDiscreteStates", EVENT, String::new, |_| {
         let flags = [
             Out(discreteStatesNeedUpdate).get("discreteStatesNeedUpdate")?,
             Out(terminateSimulation).get("terminateSimulation")?,
@@ -770,7 +725,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
-    with(instance, "fmi3EnterContinuousTimeMode", ME_EVENT, String::new, |i| i.enter(State::ContinuousTimeMode))
+    Instance::with(instance, "fmi3EnterContinuousTimeMode", ME_EVENT, String::new, |i| i.enter(State::ContinuousTimeMode))
 }
 
 #[unsafe(no_mangle)]
@@ -780,7 +735,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     enterEventMode: *mut fmi3Boolean,
     terminateSimulation: *mut fmi3Boolean,
 ) -> fmi3Status {
-    with(instance, "fmi3CompletedIntegratorStep", CONTINUOUS, String::new, |_| {
+    Instance::with(instance, "fmi3CompletedIntegratorStep", CONTINUOUS, String::new, |_| {
         let enter = Out(enterEventMode).get("enterEventMode")?;
         *Out(terminateSimulation).get("terminateSimulation")? = false;
         *enter = false;
@@ -790,7 +745,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-    with(instance, "fmi3SetTime", CONTINUOUS, move || format!("time={time}"), |i| i.set_time(time))
+    Instance::with(instance, "fmi3SetTime", CONTINUOUS, move || format!("time={time}"), |i| i.set_time(time))
 }
 
 #[unsafe(no_mangle)]
@@ -799,7 +754,7 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     continuousStates: *const fmi3Float64,
     nContinuousStates: usize,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3SetContinuousStates",
         CONTINUOUS,
@@ -814,7 +769,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     derivatives: *mut fmi3Float64,
     nContinuousStates: usize,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3GetContinuousStateDerivatives",
         MODEL_GETTABLE,
@@ -829,7 +784,7 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
     eventIndicators: *mut fmi3Float64,
     nEventIndicators: usize,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3GetEventIndicators",
         MODEL_GETTABLE,
@@ -847,7 +802,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
     continuousStates: *mut fmi3Float64,
     nContinuousStates: usize,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3GetContinuousStates",
         MODEL_GETTABLE,
@@ -862,7 +817,7 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     nominals: *mut fmi3Float64,
     nContinuousStates: usize,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3GetNominalsOfContinuousStates",
         MODEL_GETTABLE,
@@ -873,7 +828,7 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, nEventIndicators: *mut usize) -> fmi3Status {
-    with(instance, "fmi3GetNumberOfEventIndicators", SIZES, String::new, |_| {
+    Instance::with(instance, "fmi3GetNumberOfEventIndicators", SIZES, String::new, |_| {
         *Out(nEventIndicators).get("nEventIndicators")? = 0;
         Ok(())
     })
@@ -881,7 +836,7 @@ pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, 
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, nContinuousStates: *mut usize) -> fmi3Status {
-    with(instance, "fmi3GetNumberOfContinuousStates", SIZES, String::new, |i| {
+    Instance::with(instance, "fmi3GetNumberOfContinuousStates", SIZES, String::new, |i| {
         *Out(nContinuousStates).get("nContinuousStates")? = i.continuous_states();
         Ok(())
     })
@@ -891,7 +846,7 @@ pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance,
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-    with(instance, "fmi3EnterStepMode", ENTER_STEP, String::new, |_| Ok(()))
+    Instance::with(instance, "fmi3EnterStepMode", ENTER_STEP, String::new, |_| Ok(()))
 }
 
 #[unsafe(no_mangle)]
@@ -929,7 +884,7 @@ pub unsafe extern "C" fn fmi3DoStep(
         (*event, *terminate, *early, *last) = (false, false, false, time);
         true
     };
-    with_fast(instance, "fmi3DoStep", STEPPING, fast, || {
+    Instance::with_fast(instance, "fmi3DoStep", STEPPING, fast, || {
         do_step(
             instance,
             currentCommunicationPoint,
@@ -969,7 +924,7 @@ extern "C" fn do_step(
         *Out(lastSuccessfulTime).get("lastSuccessfulTime")? = i.time();
         Ok(())
     };
-    let Some(begun) = instance_of(instance) else { return fmi3Error };
+    let Some(begun) = Instance::of(instance) else { return fmi3Error };
     let update = begun.call("fmi3DoStep", STEPPING, arguments, |i| {
         for (null, what) in [
             (eventHandlingNeeded.is_null(), "eventHandlingNeeded"),
@@ -996,7 +951,7 @@ extern "C" fn do_step(
     let (mut early, mut early_time) = (false, 0.0);
     // SAFETY: the module's contract: the callback the importer registered stays callable.
     unsafe { (update.callback)(update.environment, update.time, update.set_requested, false, false, false, &mut early, &mut early_time) };
-    let Some(i) = instance_of(instance) else { return fmi3Error };
+    let Some(i) = Instance::of(instance) else { return fmi3Error };
     i.run("fmi3DoStep", UPDATED, |i| {
         i.end_step()?;
         report(i)
@@ -1012,7 +967,7 @@ pub unsafe extern "C" fn fmi3ActivateModelPartition(
     clockReference: fmi3ValueReference,
     activationTime: fmi3Float64,
 ) -> fmi3Status {
-    with(
+    Instance::with(
         instance,
         "fmi3ActivateModelPartition",
         SCHEDULED,

@@ -1,17 +1,19 @@
-//! An FMI 3.0 instance: the unit plus FMI 3.0's state machine, the logger, the FMU states it
-//! made and, in Co-Simulation, the importer's intermediate-update callback.
+//! FMI 3.0's policy for an instance (a refused call terminates it, §2.3; what may be set in
+//! which state), its instantiation, the independent variable, and the intermediate update of
+//! Co-Simulation: the importer's callback and the step under way while it runs.
 
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 
 use super::logger::{Callback, Fmi3Sink, Logger};
 use super::sequence::{Allowed, State};
-use super::{TIME, TYPE_NAMES, fmi3Error, fmi3Fatal, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3ValueReference};
+use super::{TIME, TYPE_NAMES, fmi3Error, fmi3Fatal, fmi3InstanceEnvironment, fmi3OK, fmi3ValueReference};
 use crate::fmu::access::{Access, Settable};
 use crate::fmu::logger::{ALL_CATEGORIES, Category, Sink, c_text};
-use crate::fmu::saved::{Registry, Saved};
 use crate::fmu::{Causality, Interface, RESOURCE_FILE, Role, Slot, Table, Type, Variability, resources};
-use ridefmu_core::error::{Error, Result};
+use crate::instance::{self, Policy};
+use ridefmu_core::error::Result;
+
+const _: () = assert!(fmi3OK == instance::OK && fmi3Error == instance::ERROR && fmi3Fatal == instance::FATAL);
 
 pub type IntermediateUpdate = unsafe extern "C" fn(fmi3InstanceEnvironment, f64, bool, bool, bool, bool, *mut bool, *mut f64);
 
@@ -47,17 +49,57 @@ pub enum Kind<'a> {
     CoSimulation { event_mode_used: bool, required: &'a [u32], intermediate_update: Option<IntermediateUpdate> },
 }
 
-pub struct Instance {
-    interface: Interface,
-    state: State,
-    logger: Logger,
-    /// Categories enabled at instantiation, restored by `fmi3Reset`.
-    initial_logging: u8,
-    access: Access,
-    stop_time: Option<f64>,
-    saved: Registry<State>,
+/// What FMI 3.0 keeps of its own in an instance.
+pub struct Fmi3 {
     intermediate: Option<Intermediate>,
     step: Option<Step>,
+}
+
+pub type Instance = instance::Instance<Fmi3>;
+
+impl Policy for Fmi3 {
+    type State = State;
+    type Allowed = Allowed;
+    type Sink = Fmi3Sink;
+
+    const INSTANTIATED: State = State::Instantiated;
+    const FATAL: State = State::Fatal;
+    const STEPPING: State = State::StepMode;
+    const EVENT_MODE: State = State::EventMode;
+
+    #[inline(always)]
+    fn admits(allowed: Allowed, state: State, interface: Interface) -> bool {
+        allowed.admits(state, interface)
+    }
+
+    #[inline(always)]
+    fn serves(allowed: Allowed, interface: Interface) -> bool {
+        allowed.serves(interface)
+    }
+
+    fn foreign(function: &str, allowed: Allowed, interface: Interface) -> String {
+        let why = allowed.why_not.unwrap_or("it is not available to this interface");
+        format!("{function} cannot be called on a {interface:?} instance: {why}")
+    }
+
+    /// FMI 3.0's state machine has a refused call end in Terminated, the step under way too.
+    fn refused(instance: &mut Instance) -> &'static str {
+        if instance.state != State::Fatal {
+            instance.state = State::Terminated;
+            instance.layer.step = None;
+        }
+        " (the instance is now Terminated)"
+    }
+
+    /// Outside an intermediate update: there only the registered inputs' end values are set.
+    #[inline(always)]
+    fn takes_inputs(instance: &Instance) -> bool {
+        instance.state != State::IntermediateUpdateMode
+    }
+
+    fn settable(state: State, interface: Interface, table: &Table, vr: u32, slot: Slot) -> std::result::Result<Settable, String> {
+        settable(state, interface, table, vr, slot)
+    }
 }
 
 /// Why an instantiation created no instance; FMI 3.0 requires the reason to be logged.
@@ -121,25 +163,8 @@ impl Instance {
             }
         };
         let enabled = if logging_on { ALL_CATEGORIES } else { 0 };
-        Ok(Box::new(Instance {
-            interface,
-            state: State::Instantiated,
-            logger: Logger::new(Fmi3Sink::new(log_message, environment), enabled),
-            initial_logging: enabled,
-            access,
-            stop_time: None,
-            saved: Registry::default(),
-            intermediate,
-            step: None,
-        }))
-    }
-
-    pub fn log(&self, status: fmi3Status, category: Category, message: &str) {
-        self.logger.log(status, category, message);
-    }
-
-    fn table(&self) -> &Table {
-        self.access.table()
+        let logger = Logger::new(Fmi3Sink::new(log_message, environment), enabled);
+        Ok(Instance::new(interface, logger, access, Fmi3 { intermediate, step: None }))
     }
 
     /// The value reference of the independent variable, after the table's variables.
@@ -147,117 +172,12 @@ impl Instance {
         self.table().variables.len() as u32
     }
 
-    /// Runs one FMI function: logs the call, then as [`Instance::run`].
-    #[inline(always)]
-    pub fn call<T>(
-        &mut self,
-        function: &str,
-        allowed: Allowed,
-        arguments: impl FnOnce() -> String,
-        body: impl FnOnce(&mut Instance) -> Result<T>,
-    ) -> std::result::Result<T, fmi3Status> {
-        if self.logger.logs_calls() {
-            self.log_call(function, arguments);
-        }
-        self.run(function, allowed, body)
-    }
-
-    /// The fast path of a master's per-step call, as the FMI 2.0 layer's: `work` runs where
-    /// the call is admitted in this state and not logged, and says whether it did all of it
-    /// (changing nothing where not). `None` leaves the call to [`Instance::call`], which does
-    /// it or finds and reports what is wrong; the fast path builds no error and no message.
-    #[inline(always)]
-    pub fn fast(&mut self, function: &str, allowed: Allowed, work: impl FnOnce(&mut Instance) -> bool) -> Option<fmi3Status> {
-        if self.logger.logs_calls() || !allowed.admits(self.state, self.interface) {
-            return None;
-        }
-        match catch_unwind(AssertUnwindSafe(|| work(self))) {
-            Ok(true) => Some(fmi3OK),
-            Ok(false) => None,
-            Err(panic) => Some(self.panicked(function, panic)),
-        }
-    }
-
-    /// [`Instance::get_float64`] of outputs only.
-    #[inline(always)]
-    pub fn get_outputs(&mut self, vrs: &[fmi3ValueReference], values: &mut [f64]) -> bool {
-        self.access.get_outputs(vrs, values)
-    }
-
-    /// [`Instance::set_float64`] of admissible inputs only, outside an intermediate update.
-    #[inline(always)]
-    pub fn set_inputs(&mut self, vrs: &[fmi3ValueReference], values: &[f64]) -> bool {
-        self.state != State::IntermediateUpdateMode && self.access.set_inputs(vrs, values)
-    }
-
     /// [`Instance::begin_step`] where no intermediate update is asked for and the step
     /// succeeds in the common case (see [`crate::fmu::Unit::try_step`]); then the instance
     /// time, for `lastSuccessfulTime`.
     #[inline(always)]
     pub fn step(&mut self, current: f64, h: f64) -> Option<f64> {
-        (self.intermediate.is_none() && self.access.try_step(current, h, self.stop_time)).then(|| self.access.unit.time())
-    }
-
-    /// Checks the calling sequence and runs `body`; its error becomes a logged `fmi3Error` and
-    /// the Terminated state (FMI 3.0 §2.3), a panic `fmi3Fatal`. Inlined with everything but
-    /// the value or a plain status out of line and cold, as the FMI 2.0 layer's.
-    #[inline(always)]
-    pub fn run<T>(
-        &mut self,
-        function: &str,
-        allowed: Allowed,
-        body: impl FnOnce(&mut Instance) -> Result<T>,
-    ) -> std::result::Result<T, fmi3Status> {
-        let outcome = catch_unwind(AssertUnwindSafe(|| {
-            if !allowed.serves(self.interface) || !allowed.admits(self.state, self.interface) {
-                return Err(self.out_of_sequence(function, allowed));
-            }
-            body(self).map_err(|error| self.failed(function, &error))
-        }));
-        outcome.unwrap_or_else(|panic| Err(self.panicked(function, panic)))
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn log_call(&self, function: &str, arguments: impl FnOnce() -> String) {
-        let arguments = arguments();
-        self.log(fmi3OK, Category::Calls, &format!("{function}({arguments})"));
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn out_of_sequence(&mut self, function: &str, allowed: Allowed) -> fmi3Status {
-        let why = if allowed.serves(self.interface) {
-            format!("{function} is not allowed in state {:?} of a {:?} instance", self.state, self.interface)
-        } else {
-            let why = allowed.why_not.unwrap_or("it is not available to this interface");
-            format!("{function} cannot be called on a {:?} instance: {why}", self.interface)
-        };
-        self.failed(function, &Error::Invalid(format!("illegal call sequence: {why}")))
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn failed(&mut self, function: &str, error: &Error) -> fmi3Status {
-        if self.state != State::Fatal {
-            self.state = State::Terminated;
-            self.step = None;
-        }
-        self.log(fmi3Error, Category::Error, &format!("{function}: {error} (the instance is now Terminated)"));
-        fmi3Error
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn panicked(&mut self, function: &str, panic: Box<dyn std::any::Any + Send>) -> fmi3Status {
-        self.state = State::Fatal;
-        self.log(fmi3Fatal, Category::Fatal, &format!("{function}: internal error: {}", crate::ffi::panic_text(&*panic)));
-        fmi3Fatal
-    }
-
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> Result<()> {
-        self.logger.switch(on, categories)?;
-        Ok(())
+        (self.layer.intermediate.is_none() && self.try_step(current, h)).then(|| self.time())
     }
 
     pub fn enter_initialization_mode(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<()> {
@@ -267,31 +187,8 @@ impl Instance {
         {
             return Err(format!("tolerance = {tolerance} must be finite and > 0").into());
         }
-        self.access.start(start, stop)?;
-        self.stop_time = stop;
+        self.start(start, stop)?;
         self.state = State::InitializationMode;
-        Ok(())
-    }
-
-    pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        self.access.unit.initialize()?;
-        self.state = match self.interface {
-            Interface::CoSimulation => State::StepMode,
-            Interface::ModelExchange => State::EventMode,
-        };
-        Ok(())
-    }
-
-    pub fn enter(&mut self, state: State) -> Result<()> {
-        self.state = state;
-        Ok(())
-    }
-
-    pub fn reset(&mut self) -> Result<()> {
-        self.access.unit.reset();
-        self.stop_time = None;
-        self.logger.enabled = self.initial_logging;
-        self.state = State::Instantiated;
         Ok(())
     }
 
@@ -343,33 +240,29 @@ impl Instance {
         if self.state == State::IntermediateUpdateMode {
             return self.set_intermediate(vrs, values);
         }
-        let (state, interface) = (self.state, self.interface);
-        self.access.set_reals(vrs, values, &|table, vr, slot| settable(state, interface, table, vr, slot))
+        self.set_reals(vrs, values)
     }
 
     pub fn get_int32(&mut self, vrs: &[fmi3ValueReference], values: &mut [i32]) -> Result<()> {
         self.not_time(vrs)?;
-        self.access.get_integers(vrs, values)
+        self.get_integers(vrs, values)
     }
 
     pub fn set_int32(&mut self, vrs: &[fmi3ValueReference], values: &[i32]) -> Result<()> {
         self.not_time(vrs)?;
-        let (state, interface) = (self.state, self.interface);
         self.not_intermediate()?;
-        self.access.set_integers(vrs, values, &|table, vr, slot| settable(state, interface, table, vr, slot))
+        self.set_integers(vrs, values)
     }
 
-    /// The strings of `vrs`, borrowed from the unit until its next call.
-    pub fn get_string(&mut self, vrs: &[fmi3ValueReference]) -> Result<Vec<&std::ffi::CStr>> {
+    pub fn get_string(&mut self, vrs: &[fmi3ValueReference], out: &mut [*const std::ffi::c_char]) -> Result<()> {
         self.not_time(vrs)?;
-        self.access.get_strings(vrs)
+        self.get_strings(vrs, out)
     }
 
     pub fn set_string(&mut self, vrs: &[fmi3ValueReference], values: &[Option<&str>]) -> Result<()> {
         self.not_time(vrs)?;
         self.not_intermediate()?;
-        let (state, interface) = (self.state, self.interface);
-        self.access.set_strings(vrs, values, &|table, vr, slot| settable(state, interface, table, vr, slot))
+        self.set_strings(vrs, values)
     }
 
     /// Refuses any value reference for a type (`name`) the units never have.
@@ -397,7 +290,7 @@ impl Instance {
 
     /// An input value at the end of the step under way, from the intermediate-update callback.
     fn set_intermediate(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
-        let intermediate = self.intermediate.as_ref().expect("Intermediate Update Mode has a callback");
+        let intermediate = self.layer.intermediate.as_ref().expect("Intermediate Update Mode has a callback");
         let mut ends = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
             let i = intermediate_input(self.table(), vr)?;
@@ -411,16 +304,12 @@ impl Instance {
             }
             ends.push((i, value));
         }
-        let step = self.step.as_mut().expect("Intermediate Update Mode has a step under way");
+        let step = self.layer.step.as_mut().expect("Intermediate Update Mode has a step under way");
         step.ends.extend(ends);
         Ok(())
     }
 
     // ---- Co-Simulation ----------------------------------------------------------------
-
-    pub fn time(&self) -> f64 {
-        self.access.unit.time()
-    }
 
     /// Checks a communication step and takes it, or, with an intermediate-update callback,
     /// enters Intermediate Update Mode and returns the callback to make at the step's end, where
@@ -430,7 +319,7 @@ impl Instance {
     #[inline]
     pub fn begin_step(&mut self, current: f64, h: f64) -> Result<Option<Update>> {
         self.access.check_step(current, h, self.stop_time)?;
-        match &self.intermediate {
+        match &self.layer.intermediate {
             None => {
                 self.access.unit.step(current, h)?;
                 Ok(None)
@@ -442,7 +331,7 @@ impl Instance {
                     time: current + h,
                     set_requested: !intermediate.inputs.is_empty(),
                 };
-                self.step = Some(Step { current, h, ends: Vec::new() });
+                self.layer.step = Some(Step { current, h, ends: Vec::new() });
                 self.state = State::IntermediateUpdateMode;
                 Ok(Some(update))
             }
@@ -451,7 +340,7 @@ impl Instance {
 
     /// The step [`Instance::begin_step`] started, after the callback returned.
     pub fn end_step(&mut self) -> Result<()> {
-        let Some(step) = self.step.take() else {
+        let Some(step) = self.layer.step.take() else {
             return Err("the step was not taken: a call in the intermediate update was refused".into());
         };
         self.state = State::StepMode;
@@ -477,7 +366,7 @@ impl Instance {
 
     pub fn get_output_derivatives(&mut self, vrs: &[fmi3ValueReference], orders: &[i32], values: &mut [f64]) -> Result<()> {
         self.not_time(vrs)?;
-        self.access.output_derivatives(vrs, orders, values)
+        self.output_derivatives(vrs, orders, values)
     }
 
     // ---- Partial derivatives ----------------------------------------------------------
@@ -494,71 +383,18 @@ impl Instance {
 
     /// `sensitivity = J seed`, `J` the exact partials of outputs and state derivatives with
     /// respect to continuous states and inputs.
-    pub fn directional(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], sensitivity: &mut [f64]) -> Result<()> {
+    pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], sensitivity: &mut [f64]) -> Result<()> {
         self.no_time_partials(unknowns, knowns)?;
-        self.access.directional(unknowns, knowns, seed, sensitivity)
+        self.directional(unknowns, knowns, seed, sensitivity)
     }
 
     /// `sensitivityᵀ = seedᵀ J`.
-    pub fn adjoint(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], sensitivity: &mut [f64]) -> Result<()> {
+    pub fn adjoint_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], sensitivity: &mut [f64]) -> Result<()> {
         self.no_time_partials(unknowns, knowns)?;
         self.access.adjoint(unknowns, knowns, seed, sensitivity)
     }
 
-    // ---- FMU state --------------------------------------------------------------------
-
-    pub fn get_state(&mut self, slot: &mut *mut std::ffi::c_void) -> Result<()> {
-        let saved = Saved { interface: self.interface, state: self.state, stop_time: self.stop_time, unit: self.access.unit.clone() };
-        self.saved.store(saved, slot)
-    }
-
-    pub fn set_state(&mut self, handle: *mut std::ffi::c_void) -> Result<()> {
-        // A state this instance made fits it: same unit, same interface.
-        let saved = self.saved.get(handle)?;
-        self.access.unit = saved.unit.clone();
-        self.state = saved.state;
-        self.stop_time = saved.stop_time;
-        Ok(())
-    }
-
-    pub fn free_state(&mut self, slot: &mut *mut std::ffi::c_void) -> Result<()> {
-        self.saved.free(slot)
-    }
-
-    pub fn serialize_state(&self, handle: *mut std::ffi::c_void) -> Result<Vec<u8>> {
-        Ok(self.saved.get(handle)?.serialize())
-    }
-
-    pub fn deserialize_state(&mut self, bytes: &[u8], slot: &mut *mut std::ffi::c_void) -> Result<()> {
-        let saved = Saved::deserialize(bytes, &self.access.unit, self.interface)?;
-        self.saved.store(saved, slot)
-    }
-
     // ---- Model Exchange ---------------------------------------------------------------
-
-    pub fn set_time(&mut self, time: f64) -> Result<()> {
-        self.access.set_time(time)
-    }
-
-    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
-        self.access.set_states(x)
-    }
-
-    pub fn get_continuous_states(&self, x: &mut [f64]) -> Result<()> {
-        self.access.get_states(x)
-    }
-
-    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<()> {
-        self.access.derivatives(dx)
-    }
-
-    pub fn get_nominals(&self, nominals: &mut [f64]) -> Result<()> {
-        self.access.nominals(nominals)
-    }
-
-    pub fn get_event_indicators(&self, n: usize) -> Result<()> {
-        self.access.event_indicators(n)
-    }
 
     pub fn continuous_states(&self) -> usize {
         self.table().states.len()

@@ -4,7 +4,7 @@ use std::sync::Arc;
 
 use super::access;
 use super::state::{Reader, Writer};
-use super::{Capabilities, Causality, Initial, Known, NONE, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
+use super::{Capabilities, Known, NONE, Role, Start, Table, Type, Unit, Unknown, Usage, Variable};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::{Bound, Model, Quantity};
 use ridefmu_core::si::Unit as SiUnit;
@@ -19,34 +19,24 @@ const CAPABILITIES: Capabilities = Capabilities {
     provides_directional_derivative: true,
 };
 
-fn real(
-    name: String,
-    description: String,
-    causality: Causality,
-    variability: Variability,
-    initial: Option<Initial>,
-    unit: SiUnit,
-    role: Role,
-) -> Variable {
-    Variable {
-        name,
-        description,
-        ty: Type::Real,
-        causality,
-        variability,
-        initial,
-        unit: Some(unit),
-        start: None,
-        min: None,
-        max: None,
-        role,
-        derivative: None,
-    }
+/// A Real variable of the model's unit.
+fn real(name: impl Into<String>, description: impl Into<String>, usage: Usage, unit: SiUnit, role: Role) -> Variable {
+    Variable::new(name, description, Type::Real, usage, Some(unit), role)
 }
 
 /// The variable table of a model: parameters, start values, inputs, outputs, modal results
 /// and, last so that the Co-Simulation value references stay put, `der(...)` of every state.
 pub fn table(model: &Model, resource: String) -> Table {
+    let mut vars = parameters(model);
+    vars.extend(signals(model));
+    vars.extend(modal_results(model));
+    let derivatives = derivatives(model, &vars);
+    vars.extend(derivatives);
+    let description = if model.source.is_empty() { model.description.clone() } else { format!("{} ({})", model.description, model.source) };
+    Table::new(model.name.clone(), description, vars, CAPABILITIES, resource)
+}
+
+fn parameters(model: &Model) -> Vec<Variable> {
     let mut vars = Vec::new();
     for (i, p) in model.parameters.iter().enumerate() {
         // FMI's min is inclusive: a strictly positive quantity gets no min, its description
@@ -59,15 +49,7 @@ pub fn table(model: &Model, resource: String) -> Table {
         vars.push(Variable {
             start: Some(Start::Real(p.default)),
             min,
-            ..real(
-                p.name.clone(),
-                description,
-                Causality::Parameter,
-                Variability::Tunable,
-                Some(Initial::Exact),
-                p.unit,
-                Role::Parameter(i),
-            )
+            ..real(p.name.clone(), description, Usage::TUNABLE_PARAMETER, p.unit, Role::Parameter(i))
         });
     }
     for (j, (name, unit)) in model.states.iter().enumerate() {
@@ -76,86 +58,76 @@ pub fn table(model: &Model, resource: String) -> Table {
             ..real(
                 format!("start.{name}"),
                 format!("Initial value of {name} (deviation from static equilibrium)"),
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(Initial::Exact),
+                Usage::FIXED_PARAMETER,
                 *unit,
                 Role::Start(j),
             )
         });
     }
-    for (i, input) in model.inputs.iter().enumerate() {
-        vars.push(Variable {
-            start: Some(Start::Real(0.0)),
-            ..real(
-                input.name.clone(),
-                input.description.clone(),
-                Causality::Input,
-                Variability::Continuous,
-                None,
-                input.unit,
-                Role::Input(i),
-            )
-        });
-    }
-    for (o, output) in model.outputs.iter().enumerate() {
-        vars.push(real(
-            output.name.clone(),
-            output.description.clone(),
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Calculated),
-            output.unit,
-            Role::Output(o),
-        ));
-    }
+    vars
+}
+
+/// The inputs, then the outputs.
+fn signals(model: &Model) -> Vec<Variable> {
+    let inputs = model.inputs.iter().enumerate().map(|(i, input)| Variable {
+        start: Some(Start::Real(0.0)),
+        ..real(input.name.clone(), input.description.clone(), Usage::INPUT, input.unit, Role::Input(i))
+    });
+    let outputs = model
+        .outputs
+        .iter()
+        .enumerate()
+        .map(|(o, output)| real(output.name.clone(), output.description.clone(), Usage::OUTPUT, output.unit, Role::Output(o)));
+    inputs.chain(outputs).collect()
+}
+
+/// The natural frequencies, then the modal damping ratios.
+fn modal_results(model: &Model) -> Vec<Variable> {
     let n = model.dof();
-    let calculated = |k: usize, name: String, description: String, unit| {
-        real(name, description, Causality::CalculatedParameter, Variability::Tunable, Some(Initial::Calculated), unit, Role::Calculated(k))
-    };
-    for k in 0..n {
-        vars.push(calculated(
-            k,
+    let omegas = (0..n).map(|k| {
+        real(
             format!("modal.omega[{}]", k + 1),
             format!("Undamped natural frequency {} (ascending), from det(K - omega^2 M) = 0", k + 1),
+            Usage::CALCULATED_PARAMETER,
             SiUnit::RadPerS,
-        ));
-    }
-    for k in 0..n {
-        vars.push(calculated(
-            n + k,
+            Role::Calculated(k),
+        )
+    });
+    let zetas = (0..n).map(|k| {
+        real(
             format!("modal.zeta[{}]", k + 1),
             format!(
                 "Modal damping ratio of mode {}: (u^T C u)_kk / (2 omega_k) with mass-normalized mode shapes u; for a rigid-body mode (omega_k = 0) 0 if undamped, 1 if damped (it does not oscillate)",
                 k + 1
             ),
+            Usage::CALCULATED_PARAMETER,
             SiUnit::One,
-        ));
-    }
+            Role::Calculated(n + k),
+        )
+    });
+    omegas.chain(zetas).collect()
+}
+
+/// `der(...)` of every state, each linked to the output that is its state among `vars`.
+fn derivatives(model: &Model, vars: &[Variable]) -> Vec<Variable> {
+    let n = model.dof();
     let state_variable = |j: usize| {
         let quantity = if j < n { Quantity::Displacement(j) } else { Quantity::Velocity(j - n) };
         let o = model.outputs.iter().position(|o| o.quantity == quantity).expect("every state is an output");
         vars.iter().position(|v| v.role == Role::Output(o)).expect("every output is a variable")
     };
-    let states: Vec<usize> = (0..model.states.len()).map(state_variable).collect();
-    for (j, (name, _)) in model.states.iter().enumerate() {
-        let c = &model.coordinates[j % n];
-        let unit = c.motion.units()[j / n + 1];
-        vars.push(Variable {
-            derivative: Some(states[j]),
-            ..real(
-                format!("der({name})"),
-                format!("Time derivative of {name}"),
-                Causality::Local,
-                Variability::Continuous,
-                Some(Initial::Calculated),
-                unit,
-                Role::Derivative(j),
-            )
-        });
-    }
-    let description = if model.source.is_empty() { model.description.clone() } else { format!("{} ({})", model.description, model.source) };
-    Table::new(model.name.clone(), description, vars, CAPABILITIES, resource)
+    model
+        .states
+        .iter()
+        .enumerate()
+        .map(|(j, (name, _))| {
+            let unit = model.coordinates[j % n].motion.units()[j / n + 1];
+            Variable {
+                derivative: Some(state_variable(j)),
+                ..real(format!("der({name})"), format!("Time derivative of {name}"), Usage::DERIVATIVE, unit, Role::Derivative(j))
+            }
+        })
+        .collect()
 }
 
 /// A ride model running behind an FMU instance.

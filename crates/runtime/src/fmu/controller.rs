@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use super::state::{Reader, Writer};
-use super::{Capabilities, Causality, Initial, Known, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
+use super::{Capabilities, Known, Role, Start, Table, Type, Unit, Unknown, Usage, Variable};
 use ridefmu_core::control::{self, Command, Gains, Law, Measured};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::si::Unit as SiUnit;
@@ -56,26 +56,12 @@ const DAMPING: usize = 1;
 
 /// The variable table, in the order of the interface table: inputs, parameters, outputs.
 pub fn table(resource: String) -> Table {
-    let variable = |name: &str, description: &str, ty, causality, variability, initial, unit, role| Variable {
-        name: name.to_string(),
-        description: description.to_string(),
-        ty,
-        causality,
-        variability,
-        initial,
-        unit,
-        start: None,
-        min: None,
-        max: None,
-        role,
-        derivative: None,
-    };
     let mut vars: Vec<Variable> = INPUTS
         .iter()
         .enumerate()
         .map(|(i, (name, unit, description))| Variable {
             start: Some(Start::Real(0.0)),
-            ..variable(name, description, Type::Real, Causality::Input, Variability::Continuous, None, Some(*unit), Role::Input(i))
+            ..Variable::new(*name, *description, Type::Real, Usage::INPUT, Some(*unit), Role::Input(i))
         })
         .collect();
     let codes: Vec<String> = Law::ALL.iter().map(|l| format!("{} {}", *l as i32, l.name())).collect();
@@ -83,13 +69,11 @@ pub fn table(resource: String) -> Table {
         start: Some(Start::Integer(DEFAULT_LAW as i32)),
         min: Some(0.0),
         max: Some((Law::ALL.len() - 1) as f64),
-        ..variable(
+        ..Variable::new(
             "law",
-            &format!("Control law: {}", codes.join(", ")),
+            format!("Control law: {}", codes.join(", ")),
             Type::Integer,
-            Causality::Parameter,
-            Variability::Tunable,
-            Some(Initial::Exact),
+            Usage::TUNABLE_PARAMETER,
             None,
             Role::Parameter(0),
         )
@@ -98,30 +82,11 @@ pub fn table(resource: String) -> Table {
         vars.push(Variable {
             start: Some(Start::Real(*default)),
             min: Some(0.0),
-            ..variable(
-                name,
-                description,
-                Type::Real,
-                Causality::Parameter,
-                Variability::Tunable,
-                Some(Initial::Exact),
-                Some(SiUnit::NSPerM),
-                Role::Parameter(i),
-            )
+            ..Variable::new(*name, *description, Type::Real, Usage::TUNABLE_PARAMETER, Some(SiUnit::NSPerM), Role::Parameter(i))
         });
     }
-    let output = |name: &str, description: &str, unit, o| {
-        variable(
-            name,
-            description,
-            Type::Real,
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Calculated),
-            Some(unit),
-            Role::Output(o),
-        )
-    };
+    let output =
+        |name: &str, description: &str, unit, o| Variable::new(name, description, Type::Real, Usage::OUTPUT, Some(unit), Role::Output(o));
     vars.push(output(
         "force",
         "Actuator force, positive extending the suspension: wire it to the car's suspension.force",

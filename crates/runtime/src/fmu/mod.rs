@@ -95,6 +95,57 @@ pub struct Variable {
     pub derivative: Option<usize>,
 }
 
+/// How a variable is used: the causality, variability and initial of the combinations units
+/// declare.
+#[derive(Clone, Copy, Debug)]
+pub struct Usage {
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+}
+
+impl Usage {
+    pub const TUNABLE_PARAMETER: Usage = Usage::new(Causality::Parameter, Variability::Tunable, Some(Initial::Exact));
+    pub const FIXED_PARAMETER: Usage = Usage::new(Causality::Parameter, Variability::Fixed, Some(Initial::Exact));
+    pub const CALCULATED_PARAMETER: Usage = Usage::new(Causality::CalculatedParameter, Variability::Tunable, Some(Initial::Calculated));
+    pub const INPUT: Usage = Usage::new(Causality::Input, Variability::Continuous, None);
+    pub const OUTPUT: Usage = Usage::new(Causality::Output, Variability::Continuous, Some(Initial::Calculated));
+    /// A state derivative, `der(...)`.
+    pub const DERIVATIVE: Usage = Usage::new(Causality::Local, Variability::Continuous, Some(Initial::Calculated));
+
+    const fn new(causality: Causality, variability: Variability, initial: Option<Initial>) -> Usage {
+        Usage { causality, variability, initial }
+    }
+}
+
+impl Variable {
+    /// A variable with no start value, bounds or derivative link; units add those by struct
+    /// update where they have them.
+    pub fn new(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        ty: Type,
+        usage: Usage,
+        unit: Option<SiUnit>,
+        role: Role,
+    ) -> Variable {
+        Variable {
+            name: name.into(),
+            description: description.into(),
+            ty,
+            causality: usage.causality,
+            variability: usage.variability,
+            initial: usage.initial,
+            unit,
+            start: None,
+            min: None,
+            max: None,
+            role,
+            derivative: None,
+        }
+    }
+}
+
 /// What the FMI layer needs of a variable on every call, packed apart from names and
 /// descriptions so that value-reference lookups stay in cache.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use super::state::{Reader, Writer};
-use super::{Capabilities, Causality, Initial, Known, Role, Start, Table, Type, Unit, Unknown, Variability, Variable};
+use super::{Capabilities, Known, Role, Start, Table, Type, Unit, Unknown, Usage, Variable};
 use ridefmu_core::analysis::ride::ROAD_CLASSES;
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::Bound;
@@ -118,113 +118,28 @@ const DISTANCE_OUTPUT: usize = 8;
 
 /// The variable table: the input, parameters, outputs, then `der(distance)`.
 pub fn table(resource: String) -> Table {
-    let variable = |name: &str, description: String, ty, causality, variability, initial, unit, role| Variable {
-        name: name.to_string(),
-        description,
-        ty,
-        causality,
-        variability,
-        initial,
-        unit,
-        start: None,
-        min: None,
-        max: None,
-        role,
-        derivative: None,
-    };
     let mut vars = vec![Variable {
         start: Some(Start::Real(DEFAULT_SPEED)),
         min: Some(0.0),
-        ..variable(
+        ..Variable::new(
             "vehicle.speed",
-            "Speed of the car along the road (>= 0)".into(),
+            "Speed of the car along the road (>= 0)",
             Type::Real,
-            Causality::Input,
-            Variability::Continuous,
-            None,
+            Usage::INPUT,
             Some(SiUnit::MPerS),
             Role::Input(0),
         )
     }];
-    let parameter = |ty, description: &str, role, unit, start| Variable {
-        start: Some(start),
-        ..variable("", description.to_string(), ty, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), unit, role)
-    };
-    let real = |i: usize| {
-        let (name, unit, default, bound, description) = REALS[i];
-        let description = if bound == Bound::Positive { format!("{description} (> 0)") } else { description.to_string() };
-        Variable {
-            name: name.into(),
-            min: (bound == Bound::NonNegative).then_some(0.0),
-            ..parameter(Type::Real, &description, Role::Parameter(i), Some(unit), Start::Real(default))
-        }
-    };
-    let integer = |i: usize| {
-        let (name, default, range, description) = INTEGERS[i];
-        Variable {
-            name: name.into(),
-            min: range.map(|r| r.0 as f64),
-            max: range.map(|r| r.1 as f64),
-            ..parameter(Type::Integer, description, Role::Parameter(i), None, Start::Integer(default))
-        }
-    };
-    // The order of the interface table.
-    vars.push(real(WHEELBASE));
-    vars.push(real(TRACK));
-    vars.push(Variable {
-        name: "start.distance".into(),
-        ..parameter(Type::Real, "Distance of the front axle along the road at the start", Role::Start(0), Some(SiUnit::M), Start::Real(0.0))
-    });
-    vars.push(integer(PROFILE));
-    vars.extend([AMPLITUDE, WAVELENGTH].map(real));
-    vars.push(integer(CLASS));
-    vars.extend([GD0, WAVINESS, N_MIN, N_MAX, SPACING, LENGTH].map(real));
-    vars.push(integer(SEED));
-    vars.push(integer(TRACKS));
-    vars.extend([BUMP_HEIGHT, BUMP_LENGTH, BUMP_DISTANCE].map(real));
-    vars.push(Variable {
-        name: "file".into(),
-        ..parameter(
-            Type::String,
-            "Measured profile (profile = 4): CSV distance,left[,right] in m, or an OpenCRG file (LRFI/LDFI text); relative paths from the FMU's resources folder",
-            Role::Parameter(0),
-            None,
-            Start::String(String::new()),
-        )
-    });
-    let output = |name: String, description: String, unit, o| {
-        variable(
-            &name,
-            description,
-            Type::Real,
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Calculated),
-            Some(unit),
-            Role::Output(o),
-        )
-    };
-    for (w, (wheel, _, behind)) in WHEELS.iter().enumerate() {
-        let axle = if *behind > 0.0 { "rear axle, wheelbase behind the front" } else { "front axle" };
-        vars.push(output(format!("{wheel}.z"), format!("Road elevation under the {wheel} wheel ({axle}), positive up"), SiUnit::M, 2 * w));
-        vars.push(output(
-            format!("{wheel}.v"),
-            format!("Vertical velocity of the road under the {wheel} wheel: the time derivative of {wheel}.z"),
-            SiUnit::MPerS,
-            2 * w + 1,
-        ));
-    }
-    vars.push(output("distance".into(), "Distance of the front axle along the road".into(), SiUnit::M, DISTANCE_OUTPUT));
+    vars.extend(parameters());
+    vars.extend(outputs());
     let distance = vars.len() - 1;
     vars.push(Variable {
         derivative: Some(distance),
-        ..variable(
+        ..Variable::new(
             "der(distance)",
-            "Time derivative of distance: the speed".into(),
+            "Time derivative of distance: the speed",
             Type::Real,
-            Causality::Local,
-            Variability::Continuous,
-            Some(Initial::Calculated),
+            Usage::DERIVATIVE,
             Some(SiUnit::MPerS),
             Role::Derivative(0),
         )
@@ -236,6 +151,78 @@ pub fn table(resource: String) -> Table {
         CAPABILITIES,
         resource,
     )
+}
+
+/// The parameters, in the order of the interface table.
+fn parameters() -> Vec<Variable> {
+    let parameter = |name: &str, ty, description: &str, role, unit, start| Variable {
+        start: Some(start),
+        ..Variable::new(name, description, ty, Usage::FIXED_PARAMETER, unit, role)
+    };
+    let real = |i: usize| {
+        let (name, unit, default, bound, description) = REALS[i];
+        let description = if bound == Bound::Positive { format!("{description} (> 0)") } else { description.to_string() };
+        Variable {
+            min: (bound == Bound::NonNegative).then_some(0.0),
+            ..parameter(name, Type::Real, &description, Role::Parameter(i), Some(unit), Start::Real(default))
+        }
+    };
+    let integer = |i: usize| {
+        let (name, default, range, description) = INTEGERS[i];
+        Variable {
+            min: range.map(|r| r.0 as f64),
+            max: range.map(|r| r.1 as f64),
+            ..parameter(name, Type::Integer, description, Role::Parameter(i), None, Start::Integer(default))
+        }
+    };
+    let mut vars = vec![
+        real(WHEELBASE),
+        real(TRACK),
+        parameter(
+            "start.distance",
+            Type::Real,
+            "Distance of the front axle along the road at the start",
+            Role::Start(0),
+            Some(SiUnit::M),
+            Start::Real(0.0),
+        ),
+        integer(PROFILE),
+    ];
+    vars.extend([AMPLITUDE, WAVELENGTH].map(real));
+    vars.push(integer(CLASS));
+    vars.extend([GD0, WAVINESS, N_MIN, N_MAX, SPACING, LENGTH].map(real));
+    vars.push(integer(SEED));
+    vars.push(integer(TRACKS));
+    vars.extend([BUMP_HEIGHT, BUMP_LENGTH, BUMP_DISTANCE].map(real));
+    vars.push(parameter(
+        "file",
+        Type::String,
+        "Measured profile (profile = 4): CSV distance,left[,right] in m, or an OpenCRG file (LRFI/LDFI text); relative paths from the FMU's resources folder",
+        Role::Parameter(0),
+        None,
+        Start::String(String::new()),
+    ));
+    vars
+}
+
+/// Elevation and velocity under each wheel, then the distance.
+fn outputs() -> Vec<Variable> {
+    let output = |name: String, description: String, unit, o| {
+        Variable::new(name, description, Type::Real, Usage::OUTPUT, Some(unit), Role::Output(o))
+    };
+    let mut vars = Vec::new();
+    for (w, (wheel, _, behind)) in WHEELS.iter().enumerate() {
+        let axle = if *behind > 0.0 { "rear axle, wheelbase behind the front" } else { "front axle" };
+        vars.push(output(format!("{wheel}.z"), format!("Road elevation under the {wheel} wheel ({axle}), positive up"), SiUnit::M, 2 * w));
+        vars.push(output(
+            format!("{wheel}.v"),
+            format!("Vertical velocity of the road under the {wheel} wheel: the time derivative of {wheel}.z"),
+            SiUnit::MPerS,
+            2 * w + 1,
+        ));
+    }
+    vars.push(output("distance".into(), "Distance of the front axle along the road".into(), SiUnit::M, DISTANCE_OUTPUT));
+    vars
 }
 
 /// The road running behind an FMU instance.

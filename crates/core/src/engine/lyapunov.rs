@@ -8,7 +8,7 @@ use nalgebra::DMatrix;
 use nalgebra::linalg::LU;
 use twofloat::TwoFloat;
 
-use crate::engine::balance;
+use super::balancing::balance;
 
 /// The stationary covariance `P` of `ẋ = A x + B w` with white `w` of intensity `W`, for
 /// `Q = B W Bᵀ`; `None` if `A` has eigenvalues `λi + λj = 0` (no stationary solution).

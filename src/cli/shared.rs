@@ -1,0 +1,119 @@
+//! Argument groups several commands take: the model, the speed, the ride's road, and the
+//! options of every analysis.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use ridefmu::args::{self, Chosen};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::road::Tracks;
+
+use super::ride;
+
+/// A shipped model by name or a model file, as a name or with `--model`.
+#[derive(Args)]
+pub struct ModelArgs {
+    /// A shipped model's name or a model file.
+    pub model: Option<String>,
+    /// A model file to analyse instead of a shipped model.
+    #[arg(long = "model", value_name = "FILE")]
+    pub model_file: Option<PathBuf>,
+}
+
+impl ModelArgs {
+    pub fn chosen(&self) -> Result<Chosen> {
+        args::model(self.model.as_deref(), self.model_file.as_deref())
+    }
+}
+
+/// The vehicle speed; a command gives it a default with
+/// `#[command(mut_arg("speed", |a| a.default_value(...)))]`.
+#[derive(Args)]
+pub struct SpeedArg {
+    /// Vehicle speed: 13.9 (m/s), 13.9m/s or 50km/h.
+    #[arg(long)]
+    pub speed: String,
+}
+
+impl SpeedArg {
+    /// The speed in m/s.
+    pub fn value(&self) -> Result<f64> {
+        args::speed(&self.speed)
+    }
+}
+
+/// Options every analysis takes.
+#[derive(Args)]
+pub struct Common {
+    /// Set a parameter, with the FMU's name (repeatable): --set rayleigh.beta=0.05
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Print machine-readable JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl Common {
+    /// The model's physical parameters with `--set` applied; start values refused.
+    pub fn parameters(&self, model: &std::sync::Arc<ridefmu_core::model::Model>) -> Result<Vec<f64>> {
+        args::parameters(model, &args::assignments(model, &self.set)?, false)
+    }
+}
+
+/// The road of `ride` and `sweep`.
+#[derive(Args)]
+pub struct RoadArgs {
+    /// ISO 8608 road class, A to H.
+    #[arg(long)]
+    road_class: String,
+    #[command(flatten)]
+    speed: SpeedArg,
+    /// Drive the HalfCar's left and right wheels over the same profile (--tracks identical).
+    #[arg(long, conflicts_with = "tracks")]
+    coherent: bool,
+    /// How the left and right tracks relate: independent, identical, or isotropic (two lines
+    /// --track-width apart on an isotropic surface).
+    #[arg(long, value_parser = ["independent", "identical", "isotropic"])]
+    tracks: Option<String>,
+    /// Distance between the tracks for --tracks isotropic, m.
+    #[arg(long, default_value_t = 1.45)]
+    track_width: f64,
+    /// The idealized road: white road velocity from 0 Hz to infinity (closed forms), instead of
+    /// ISO 8608's band of 0.011 to 2.83 cycles/m at the speed.
+    #[arg(long)]
+    white: bool,
+    /// Start the road spectrum at this temporal frequency in Hz (default: 0.011 cycles/m at the
+    /// speed; 0 with --white).
+    #[arg(long, value_name = "HZ")]
+    min_frequency: Option<f64>,
+    /// End the road spectrum at this temporal frequency in Hz (default: 2.83 cycles/m at the
+    /// speed; infinity with --white).
+    #[arg(long, value_name = "HZ")]
+    max_frequency: Option<f64>,
+}
+
+impl RoadArgs {
+    pub fn road(self) -> Result<ride::Road> {
+        for (name, f) in [("--min-frequency", self.min_frequency), ("--max-frequency", self.max_frequency)] {
+            if let Some(f) = f {
+                args::positive(name, f)?;
+            }
+        }
+        let tracks = match (self.coherent, self.tracks.as_deref()) {
+            (true, _) | (_, Some("identical")) => Tracks::Identical,
+            (_, Some("isotropic")) => Tracks::Isotropic { width: args::positive("--track-width", self.track_width)? },
+            _ => Tracks::Independent,
+        };
+        let road = ride::Road::new(self.road_class, self.speed.value()?, tracks, self.white, self.min_frequency, self.max_frequency);
+        if let (Some(lo), Some(hi)) = (road.min_frequency, road.max_frequency)
+            && lo >= hi
+        {
+            return Err(Error::Invalid(format!(
+                "the road spectrum's band {} to {} Hz is empty: --min-frequency must be below --max-frequency",
+                ride::short(lo),
+                ride::short(hi)
+            )));
+        }
+        Ok(road)
+    }
+}

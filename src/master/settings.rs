@@ -1,0 +1,80 @@
+//! What a run sets before initialization: the road a `--road` choice stands for, the speed, the
+//! controllers' law, and `--set NAME=VALUE` on whichever FMU has the variable.
+
+use ridefmu_core::analysis::ride;
+use ridefmu_core::error::{Error, Result};
+
+use crate::loader::{Fmu, Instance};
+
+/// Which FMU a setting is for: the road, the car, or every corner's controller.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Target {
+    Road,
+    Car,
+    Controller,
+}
+
+/// A value for a variable of either FMU, typed as its modelDescription declares it.
+pub enum Setting {
+    Real(f64),
+    Integer(i32),
+    Text(String),
+}
+
+/// The road settings a `--road` choice stands for.
+pub fn road_settings(road: &str) -> Result<Vec<(String, Setting)>> {
+    let profile = |k| ("profile".to_string(), Setting::Integer(k));
+    let (kind, argument) = road.split_once(':').map_or((road, None), |(k, a)| (k, Some(a)));
+    Ok(match (kind, argument) {
+        ("flat", None) => vec![profile(0)],
+        ("harmonic", None) => vec![profile(1)],
+        ("bump", None) => vec![profile(3)],
+        ("iso8608", Some(class)) => {
+            let index = ride::ROAD_CLASSES.iter().position(|(c, _)| class.eq_ignore_ascii_case(&c.to_string()));
+            let index = index.ok_or_else(|| Error::Invalid(format!("--road {road}: unknown ISO 8608 class {class:?} (A to H)")))?;
+            vec![profile(2), ("iso8608.class".into(), Setting::Integer(index as i32 + 1))]
+        }
+        ("file", Some(path)) => {
+            let path = std::fs::canonicalize(path).map_err(|e| Error::io(path, e))?;
+            vec![profile(4), ("file".into(), Setting::Text(path.display().to_string()))]
+        }
+        _ => return Err(Error::Invalid(format!("--road {road:?}: expected iso8608:CLASS, harmonic, bump, flat or file:PATH"))),
+    })
+}
+
+/// Applies `name = value` to whichever FMU has the variable.
+pub fn assign(fmu: &Fmu, instance: &Instance, name: &str, value: &Setting) -> Result<()> {
+    let vr = [fmu.value_reference(name)?];
+    match value {
+        Setting::Real(x) => instance.set_real(&vr, &[*x]),
+        Setting::Integer(k) => instance.set_integer(&vr, &[*k]),
+        Setting::Text(s) => instance.set_string(&vr, &[s]),
+    }
+}
+
+/// `--set NAME=VALUE`, parsed for the type of the variable in the FMU that has it;
+/// `controller.NAME` is the controllers' `NAME`.
+pub fn parse_set(road: &Fmu, car: &Fmu, controller: Option<&Fmu>, set: &str) -> Result<(Target, String, Setting)> {
+    let (name, text) = set.split_once('=').ok_or_else(|| Error::Invalid(format!("--set {set:?}: expected NAME=VALUE")))?;
+    let name = name.trim();
+    let on_controller = name.strip_prefix("controller.").and_then(|n| controller.and_then(|c| c.variable(n)).map(|v| (n, v)));
+    let (target, name, variable) = match (on_controller, car.variable(name), road.variable(name)) {
+        (Some((n, v)), _, _) => (Target::Controller, n, v),
+        (None, Some(v), _) => (Target::Car, name, v),
+        (None, None, Some(v)) => (Target::Road, name, v),
+        (None, None, None) => {
+            let controllers = if controller.is_some() { ", the controllers (controller.NAME)" } else { "" };
+            return Err(Error::Invalid(format!(
+                "--set {set}: neither {}{controllers} nor the road has a variable {name:?}",
+                car.model_name
+            )));
+        }
+    };
+    let bad = || Error::Invalid(format!("--set {set}: {text:?} is not a {} value", variable.ty));
+    let value = match variable.ty.as_str() {
+        "Integer" => Setting::Integer(text.trim().parse().map_err(|_| bad())?),
+        "String" => Setting::Text(text.to_string()),
+        _ => Setting::Real(text.trim().parse().map_err(|_| bad())?),
+    };
+    Ok((target, name.to_string(), value))
+}

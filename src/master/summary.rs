@@ -1,0 +1,170 @@
+//! The ride summary of a run, gathered step by step: RMS, Wk-weighted RMS, peak and VDV of
+//! `body.a`, RMS and peak of suspension deflections and tire forces, and tire lift-offs.
+
+use std::fmt::Write;
+
+use nalgebra::DMatrix;
+use ridefmu_core::analysis::ride::static_loads;
+use ridefmu_core::analysis::weighting::wk_state_space;
+use ridefmu_core::engine::{Discrete, LANES, panels_for};
+use ridefmu_core::error::{Error, Result};
+use ridefmu_core::model::{ElementKind, Model, Quantity};
+use serde_json::{Map, Value, json};
+
+use crate::output::sci;
+
+/// Running statistics of one output from the settling time on.
+#[derive(Default)]
+struct Moments {
+    count: usize,
+    sum_squares: f64,
+    peak: f64,
+}
+
+impl Moments {
+    fn add(&mut self, y: f64) {
+        self.count += 1;
+        self.sum_squares += y * y;
+        self.peak = self.peak.max(y.abs());
+    }
+
+    fn rms(&self) -> f64 {
+        (self.sum_squares / self.count.max(1) as f64).sqrt()
+    }
+}
+
+/// ISO 2631-1 `Wk` applied to a sampled signal, exactly for the signal linear between samples.
+struct Weighting {
+    discrete: Discrete,
+    c: DMatrix<f64>,
+    d: f64,
+    h: f64,
+    /// `[x, u]` as the engine steps it: the state, then the last sample.
+    z: Vec<f64>,
+    scratch: Vec<[f64; LANES]>,
+}
+
+impl Weighting {
+    fn new(h: f64) -> Weighting {
+        let (a, b, c, d) = wk_state_space();
+        let states = a.nrows();
+        Weighting { discrete: Discrete::new(&a, &b, h), c, d, h, z: vec![0.0; states + 1], scratch: vec![[0.0; LANES]; panels_for(states)] }
+    }
+
+    /// Advances from the previous sample to `u` and returns the weighted value at `u`.
+    fn push(&mut self, u: f64) -> f64 {
+        let input = self.z.len() - 1;
+        let slope = [(u - self.z[input]) / self.h];
+        // A finite sample keeps the stable filter's state finite.
+        assert!(self.discrete.advance(&mut self.z, Some(&slope), &mut self.scratch, None), "the Wk filter's state stays finite");
+        self.z[input] = u;
+        (0..input).map(|k| self.c[(0, k)] * self.z[k]).sum::<f64>() + self.d * u
+    }
+}
+
+/// The ride summary of a run.
+pub struct Summary {
+    body: Moments,
+    weighted: Moments,
+    fourth_power: f64,
+    weighting: Weighting,
+    /// `(output index, name, moments)` of suspension deflections and tire forces.
+    outputs: Vec<(usize, String, Moments)>,
+    /// Static load and lift-off events of each tire force, by position in `outputs`.
+    liftoff: Vec<(usize, f64, usize, bool)>,
+    h: f64,
+    body_index: usize,
+}
+
+impl Summary {
+    pub fn new(model: &Model, names: &[String], parameters: &[f64], h: f64) -> Result<Summary> {
+        let index = |name: &str| names.iter().position(|n| n == name);
+        let body_index = index("body.a").ok_or_else(|| Error::Invalid(format!("{} has no body.a output", model.name)))?;
+        let loads = static_loads(model, parameters);
+        let (mut outputs, mut liftoff) = (Vec::new(), Vec::new());
+        for output in &model.outputs {
+            let tire = match output.quantity {
+                Quantity::Deflection(e) if model.elements[e].kind == ElementKind::Suspension => None,
+                Quantity::TireForce(e) => Some(loads.iter().find(|(i, _)| *i == e).map_or(f64::INFINITY, |l| l.1)),
+                _ => continue,
+            };
+            if let Some(load) = tire {
+                liftoff.push((outputs.len(), load, 0, false));
+            }
+            outputs.push((index(&output.name).expect("every output is read"), output.name.clone(), Moments::default()));
+        }
+        Ok(Summary {
+            body: Moments::default(),
+            weighted: Moments::default(),
+            fourth_power: 0.0,
+            weighting: Weighting::new(h),
+            outputs,
+            liftoff,
+            h,
+            body_index,
+        })
+    }
+
+    /// One sample of the car's outputs; `counted` once past the settling time.
+    pub fn add(&mut self, y: &[f64], counted: bool) {
+        let a = y[self.body_index];
+        let aw = self.weighting.push(a);
+        if !counted {
+            return;
+        }
+        self.body.add(a);
+        self.weighted.add(aw);
+        self.fourth_power += aw.powi(4) * self.h;
+        for (index, _, moments) in &mut self.outputs {
+            moments.add(y[*index]);
+        }
+        for (k, load, events, lifted) in &mut self.liftoff {
+            // Lift-off: the dynamic load takes away more than the static load.
+            let off = y[self.outputs[*k].0] < -*load;
+            if off && !*lifted {
+                *events += 1;
+            }
+            *lifted = off;
+        }
+    }
+
+    /// `{"body.a": {"rms", "rms_wk", "peak", "vdv"}, ...}`.
+    pub fn to_json(&self) -> Value {
+        let mut map = Map::new();
+        map.insert(
+            "body.a".into(),
+            json!({"rms": self.body.rms(), "rms_wk": self.weighted.rms(), "peak": self.body.peak, "vdv": self.fourth_power.powf(0.25)}),
+        );
+        for (k, (_, name, moments)) in self.outputs.iter().enumerate() {
+            let mut entry = Map::new();
+            entry.insert("rms".into(), moments.rms().into());
+            entry.insert("peak".into(), moments.peak.into());
+            if let Some((_, load, events, _)) = self.liftoff.iter().find(|l| l.0 == k) {
+                entry.insert("static_load".into(), (*load).into());
+                entry.insert("liftoff_count".into(), (*events).into());
+            }
+            map.insert(name.clone(), Value::Object(entry));
+        }
+        Value::Object(map)
+    }
+
+    /// The summary as the table `ridefmu simulate` prints.
+    pub fn table(&self) -> String {
+        let mut s = format!("{:<30} {:>12} {:>12} {:>12} {:>12}\n", "output", "RMS", "Wk RMS", "peak", "VDV / lift-offs");
+        let b = &self.body;
+        let _ = writeln!(
+            s,
+            "{:<30} {:>12} {:>12} {:>12} {:>12}",
+            "body.a (m/s2)",
+            sci(b.rms(), 4),
+            sci(self.weighted.rms(), 4),
+            sci(b.peak, 4),
+            sci(self.fourth_power.powf(0.25), 4)
+        );
+        for (k, (_, name, m)) in self.outputs.iter().enumerate() {
+            let events = self.liftoff.iter().find(|l| l.0 == k).map_or(String::new(), |l| l.2.to_string());
+            let _ = writeln!(s, "{:<30} {:>12} {:>12} {:>12} {:>12}", name, sci(m.rms(), 4), "", sci(m.peak, 4), events);
+        }
+        s
+    }
+}
