@@ -241,7 +241,7 @@ pub fn build(platform: Platform) -> Result<Library> {
                 return Err("linux64 binaries come from a build on x86_64 Linux".into());
             }
             let library = library_beside_executable()?;
-            vec![std::fs::read(&library).map_err(|e| format!("cannot read {}: {e}", library.display()))?]
+            vec![std::fs::read(&library).map_err(|e| Error::io(&library, e))?]
         }
         Platform::Win64 => vec![Build::of_this_executable()?.cross(platform.targets()[0], false)?],
         Platform::Darwin64 => {

@@ -19,7 +19,7 @@ use ridefmu::output::sci;
 use ridefmu_core::analysis::harmonic::{Wheel, response};
 use ridefmu_core::assembly::StateSpace;
 use ridefmu_core::engine::Discrete;
-use ridefmu_core::error::Result;
+use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::{InputKind, Model};
 use ridefmu_core::models;
 use ridefmu_core::simulator::Simulator;
@@ -607,8 +607,7 @@ impl BenchArgs {
     }
 
     fn write(&self, report: Value) -> Result<()> {
-        std::fs::write(&self.out, serde_json::to_string_pretty(&report).expect("JSON"))
-            .map_err(|e| format!("cannot write {}: {e}", self.out.display()))?;
+        std::fs::write(&self.out, serde_json::to_string_pretty(&report).expect("JSON")).map_err(|e| Error::io(&self.out, e))?;
         println!("\n{}", self.out.display());
         Ok(())
     }

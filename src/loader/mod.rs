@@ -311,11 +311,12 @@ impl<'a> Instance<'a> {
             )
         };
         if component.is_null() {
-            return Err(Error::Invalid(format!(
-                "{}: fmi2Instantiate failed: {}",
-                fmu.model_name,
-                environment.messages.borrow().join("; ")
-            )));
+            return Err(Error::Call {
+                unit: fmu.model_name.clone(),
+                function: "fmi2Instantiate".into(),
+                status: None,
+                message: environment.messages.borrow().join("; "),
+            });
         }
         Ok(Instance { fmu, component, environment, _callbacks: callbacks })
     }
@@ -329,7 +330,7 @@ impl<'a> Instance<'a> {
             return Ok(());
         }
         let last = self.environment.messages.borrow().last().cloned().unwrap_or_default();
-        Err(Error::Invalid(format!("{} {function} returned status {status}: {last}", self.fmu.model_name)))
+        Err(Error::Call { unit: self.fmu.model_name.clone(), function: function.into(), status: Some(status), message: last })
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> Result<()> {

@@ -29,6 +29,17 @@ pub enum Error {
     /// An argument or a call that is not allowed; the message says which and why.
     #[error("{0}")]
     Invalid(String),
+    /// A unit's function (an FMU's C function) that failed: the unit, the function, the status
+    /// it returned (none when it made no instance) and what the unit logged.
+    #[error("{}", call_text(unit, function, *status, message))]
+    Call { unit: String, function: String, status: Option<u32>, message: String },
+}
+
+fn call_text(unit: &str, function: &str, status: Option<u32>, message: &str) -> String {
+    match status {
+        Some(status) => format!("{unit} {function} returned status {status}: {message}"),
+        None => format!("{unit}: {function} failed: {message}"),
+    }
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
@@ -59,8 +70,8 @@ pub struct Diagnostic {
     pub line: usize,
     pub column: usize,
     pub message: String,
-    /// The text of the line, for the caret display.
-    pub source_line: String,
+    /// The text of the line, shown with a caret under the place.
+    pub excerpt: String,
 }
 
 impl Diagnostic {
@@ -71,12 +82,12 @@ impl Diagnostic {
         let line = before.matches('\n').count() + 1;
         let line_start = before.rfind('\n').map_or(0, |i| i + 1);
         let column = text[line_start..offset].chars().count() + 1;
-        let source_line = text[line_start..].lines().next().unwrap_or("").to_string();
-        Diagnostic { file: file.to_string(), line, column, message: message.into(), source_line }
+        let excerpt = text[line_start..].lines().next().unwrap_or("").to_string();
+        Diagnostic { file: file.to_string(), line, column, message: message.into(), excerpt }
     }
 
     fn render(&self) -> String {
         let caret = format!("{}^", " ".repeat(self.column.saturating_sub(1)));
-        format!("{}:{}:{}: {}\n    {}\n    {caret}", self.file, self.line, self.column, self.message, self.source_line)
+        format!("{}:{}:{}: {}\n    {}\n    {caret}", self.file, self.line, self.column, self.message, self.excerpt)
     }
 }
