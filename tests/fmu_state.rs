@@ -5,6 +5,7 @@
 
 mod common;
 
+use common::fuzz::{Blobs, FmuState, deserialization_survives};
 use common::*;
 use fmi_sys::fmi2 as sys;
 
@@ -160,6 +161,17 @@ fn bad_blobs_are_refused_and_change_nothing() {
     assert_eq!(run(&r, 0.05, 20), run(&twin, 0.05, 20));
 }
 
+/// FMI 2.0's share of the deserialization fuzzer.
+impl Blobs for Raw {
+    fn deserialize(&self, bytes: &[u8]) -> (u32, FmuState) {
+        deserialize(self, bytes)
+    }
+
+    fn carry_on(&self) -> Vec<Vec<u64>> {
+        run(self, 0.025, 20)
+    }
+}
+
 #[test]
 fn deserialization_survives_mutated_and_random_bytes() {
     let r = running("QuarterCar2DOF", "fuzz");
@@ -169,23 +181,5 @@ fn deserialization_survives_mutated_and_random_bytes() {
     let state = save(&r);
     let valid = serialize(&r, state);
     free(&r, state);
-    let mut rng = Lcg(2024);
-    let (mut accepted, mut unchanged) = (0, 0);
-    for case in 0..200_000 {
-        let blob = mutated(&valid, &mut rng, case);
-        unchanged += (blob == valid) as usize;
-        let (status, restored) = deserialize(&r, &blob);
-        assert!(status == OK || status == ERROR, "status {status}");
-        if status == OK {
-            assert_eq!(blob, valid, "a damaged blob was accepted");
-            accepted += 1;
-            free(&r, restored);
-        } else {
-            assert!(restored.is_null());
-        }
-    }
-    // Exactly the blobs that came out unchanged (an append of nothing, a same-value write).
-    assert_eq!(accepted, unchanged);
-    // The instance that saw all of that carries on like its twin.
-    assert_eq!(run(&r, 0.025, 20), run(&twin, 0.025, 20));
+    deserialization_survives(&r, &twin, &valid, 2024, 200_000);
 }

@@ -6,235 +6,167 @@ mod common;
 
 use std::ffi::CString;
 
+use common::fuzz::{Answer, CallSequences, Draw, Mode, Mode::*, Saved, random_call_sequences};
 use common::*;
 use fmi_sys::fmi2 as sys;
 
-/// The states of FMI 2.0's calling-sequence diagrams (§3.2.3 and §4.2.4) that a well-behaved
-/// synchronous FMU visits.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum S {
-    Instantiated,
-    Initialization,
-    StepComplete,
-    Event,
-    Continuous,
-    Terminated,
-}
+/// FMI 2.0's share of the call-sequence fuzzer: its functions, their rules and its bindings.
+impl CallSequences for Raw {
+    const TAG: &'static str = "";
 
-use S::*;
+    fn new_instance(model: &'static str, name: &str, cs: bool) -> Raw {
+        if cs { Raw::new(model, name) } else { Raw::new_model_exchange(model, name) }
+    }
 
-/// The reference model: where each call is allowed, from the standard's tables.
-fn allowed(function: &str, s: S, cs: bool) -> bool {
-    let any = true;
-    match function {
-        "SetDebugLogging" | "Reset" | "GetFMUstate" | "SetFMUstate" => any,
-        "CancelStep" => false,
-        "GetRealStatus" => cs && matches!(s, StepComplete | Terminated),
-        "GetNominalsOfContinuousStates" => !cs && s != StepComplete,
-        "SetupExperiment" | "EnterInitializationMode" => s == Instantiated,
-        "ExitInitializationMode" => s == Initialization,
-        "Terminate" => matches!(s, StepComplete | Event | Continuous),
-        "GetReal" | "GetDirectionalDerivative" => s != Instantiated,
-        "SetReal" => s != Terminated,
-        "DoStep" => cs && s == StepComplete,
-        "SetRealInputDerivatives" => cs && matches!(s, Instantiated | Initialization | StepComplete),
-        "GetRealOutputDerivatives" => cs && matches!(s, StepComplete | Terminated),
-        "EnterEventMode" | "SetTime" => !cs && matches!(s, Event | Continuous),
-        "NewDiscreteStates" | "EnterContinuousTimeMode" => !cs && s == Event,
-        "SetContinuousStates" | "CompletedIntegratorStep" => !cs && s == Continuous,
-        "GetDerivatives" | "GetContinuousStates" => !cs && matches!(s, Initialization | Event | Continuous | Terminated),
-        other => panic!("no rule for {other}"),
+    /// From the standard's tables (§3.2.3, §4.2.4).
+    fn allowed(function: &str, mode: Mode, cs: bool) -> bool {
+        let any = true;
+        match function {
+            "SetDebugLogging" | "Reset" | "GetFMUstate" | "SetFMUstate" => any,
+            "CancelStep" => false,
+            "GetRealStatus" => cs && matches!(mode, Step | Terminated),
+            "GetNominalsOfContinuousStates" => !cs && mode != Step,
+            "SetupExperiment" | "EnterInitializationMode" => mode == Instantiated,
+            "ExitInitializationMode" => mode == Initialization,
+            "Terminate" => matches!(mode, Step | Event | Continuous),
+            "GetReal" | "GetDirectionalDerivative" => mode != Instantiated,
+            "SetReal" => mode != Terminated,
+            "DoStep" => cs && mode == Step,
+            "SetRealInputDerivatives" => cs && matches!(mode, Instantiated | Initialization | Step),
+            "GetRealOutputDerivatives" => cs && matches!(mode, Step | Terminated),
+            "EnterEventMode" | "SetTime" => !cs && matches!(mode, Event | Continuous),
+            "NewDiscreteStates" | "EnterContinuousTimeMode" => !cs && mode == Event,
+            "SetContinuousStates" | "CompletedIntegratorStep" => !cs && mode == Continuous,
+            "GetDerivatives" | "GetContinuousStates" => !cs && matches!(mode, Initialization | Event | Continuous | Terminated),
+            other => panic!("no rule for {other}"),
+        }
+    }
+
+    fn random_call(&self, d: &mut Draw, saved: &mut Vec<Saved>) -> Answer {
+        // One more than the continuous states, for calls given too many.
+        let mut scratch = vec![0.0; table(self.model).states.len() + 1];
+        match d.rng.below(27) {
+            slot @ 0..14 => lifecycle_and_value_call(self, d, slot, &mut scratch),
+            slot => model_exchange_and_state_call(self, d, saved, slot, &mut scratch),
+        }
+    }
+
+    fn initialize(&self) {
+        Raw::initialize(self);
+    }
+
+    fn set_road(&self, value: f64) -> u32 {
+        self.set(&[&first_road(self.model)], &[value])
+    }
+
+    fn do_step(&self, t: f64, h: f64) -> u32 {
+        Raw::step(self, t, h)
+    }
+
+    fn outputs(&self) -> Vec<f64> {
+        Raw::outputs(self)
+    }
+
+    fn derivatives_at(&self, x: &[f64]) -> Vec<f64> {
+        let mut dx = vec![0.0; x.len()];
+        unsafe {
+            assert_eq!(self.lib.fmi2EnterContinuousTimeMode(self.c), OK);
+            assert_eq!(self.lib.fmi2SetContinuousStates(self.c, x.as_ptr(), x.len()), OK);
+            assert_eq!(self.lib.fmi2GetDerivatives(self.c, dx.as_mut_ptr(), dx.len()), OK);
+        }
+        dx
     }
 }
 
-/// Stands for one instance under test: its interface and the states it saved, with the
-/// calling-sequence state and time each was saved in.
-struct Subject {
-    r: Raw,
-    cs: bool,
-    saved: Vec<(sys::fmi2FMUstate, S, f64)>,
-}
-
-impl Subject {
-    fn states(&self) -> usize {
-        table(self.r.model).states.len()
-    }
-}
-
-/// One random call with valid or invalid arguments. Returns its name, whether the arguments
-/// were valid, the state and time it leads to when accepted, and the status it returned.
-fn random_call(x: &mut Subject, rng: &mut Lcg, s: S, t: f64) -> (&'static str, bool, S, f64, sys::fmi2Status) {
-    let cs = x.cs;
-    let n = x.states();
-    let (road, output, mass) = (x.r.vr(&first_road(x.r.model)), x.r.vr("body.z"), x.r.vr("body.mass"));
-    let (lib, c) = (&x.r.lib, x.r.c);
-    let valid = rng.chance(75);
-    let after_init = if cs { StepComplete } else { Event };
-    let mut scratch = vec![0.0; n + 1];
-    // Every function on every instance: a Model Exchange call on a Co-Simulation instance
-    // (and the reverse) is part of the abuse.
+/// Slots 0 to 13 of [`Raw::random_call`]: setup, initialization, termination, values, steps.
+fn lifecycle_and_value_call(r: &Raw, d: &mut Draw, slot: u64, scratch: &mut [f64]) -> Answer {
+    let (lib, c, t) = (&r.lib, r.c, d.t);
+    let (road, output) = (r.vr(&first_road(r.model)), r.vr("body.z"));
     unsafe {
-        match rng.below(27) {
+        match slot {
             0 => {
-                let name = CString::new(if valid { "logAll" } else { "logNothing" }).unwrap();
-                ("SetDebugLogging", valid, s, t, lib.fmi2SetDebugLogging(c, rng.below(2) as i32, 1, [name.as_ptr()].as_ptr()))
+                let category = CString::new(d.pick("logAll", "logNothing")).unwrap();
+                let on = d.rng.below(2) as i32;
+                d.stays("SetDebugLogging", d.valid, lib.fmi2SetDebugLogging(c, on, 1, [category.as_ptr()].as_ptr()))
             }
-            1 => {
-                let stop = if valid { 1e6 } else { -1.0 };
-                ("SetupExperiment", valid, s, 0.0, lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, stop))
-            }
-            2 => ("EnterInitializationMode", true, Initialization, t, lib.fmi2EnterInitializationMode(c)),
-            3 => ("ExitInitializationMode", true, after_init, t, lib.fmi2ExitInitializationMode(c)),
-            4 => ("Terminate", true, Terminated, t, lib.fmi2Terminate(c)),
-            5 if rng.chance(20) => ("Reset", true, Instantiated, 0.0, lib.fmi2Reset(c)),
-            5 | 6 => {
-                let vr = if valid { output } else { 100_000 };
-                ("GetReal", valid, s, t, lib.fmi2GetReal(c, [vr].as_ptr(), 1, scratch.as_mut_ptr()))
-            }
+            1 => d.to("SetupExperiment", d.valid, d.mode, 0.0, lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, d.stop_time())),
+            2 => d.to("EnterInitializationMode", true, Initialization, t, lib.fmi2EnterInitializationMode(c)),
+            3 => d.to("ExitInitializationMode", true, d.after_initialization(), t, lib.fmi2ExitInitializationMode(c)),
+            4 => d.to("Terminate", true, Terminated, t, lib.fmi2Terminate(c)),
+            5 if d.rng.chance(20) => d.to("Reset", true, Instantiated, 0.0, lib.fmi2Reset(c)),
+            5 | 6 => d.stays("GetReal", d.valid, lib.fmi2GetReal(c, [d.pick(output, 100_000)].as_ptr(), 1, scratch.as_mut_ptr())),
             7 | 8 => {
-                let value = if valid { 0.001 * rng.below(10) as f64 } else { f64::NAN };
-                ("SetReal", valid, s, t, lib.fmi2SetReal(c, [road].as_ptr(), 1, [value].as_ptr()))
+                let value = d.road_value();
+                d.stays("SetReal", d.valid, lib.fmi2SetReal(c, [road].as_ptr(), 1, [value].as_ptr()))
             }
             9 => {
-                let h = 0.001 * (1 + rng.below(20)) as f64;
-                let at = if valid { t } else { t + 1.0 };
-                ("DoStep", valid, s, t + h, lib.fmi2DoStep(c, at, h, 1))
+                let (at, h) = d.step();
+                d.to("DoStep", d.valid, d.mode, t + h, lib.fmi2DoStep(c, at, h, 1))
             }
-            10 => {
-                let time = if valid { t + 0.01 } else { f64::INFINITY };
-                ("SetTime", valid, s, time, lib.fmi2SetTime(c, time))
-            }
+            10 => d.to("SetTime", d.valid, d.mode, d.new_time(), lib.fmi2SetTime(c, d.new_time())),
             11 => {
-                let order = if valid { 1 } else { 2 };
-                (
-                    "SetRealInputDerivatives",
-                    valid,
-                    s,
-                    t,
-                    lib.fmi2SetRealInputDerivatives(c, [road].as_ptr(), 1, [order].as_ptr(), [0.1].as_ptr()),
-                )
+                let order = d.pick(1, 2);
+                let status = lib.fmi2SetRealInputDerivatives(c, [road].as_ptr(), 1, [order].as_ptr(), [0.1].as_ptr());
+                d.stays("SetRealInputDerivatives", d.valid, status)
             }
             12 => {
-                let nx = if valid { n } else { n + 1 };
-                ("SetContinuousStates", valid, s, t, lib.fmi2SetContinuousStates(c, scratch.as_ptr(), nx))
+                let n = scratch.len() - 1;
+                d.stays("SetContinuousStates", d.valid, lib.fmi2SetContinuousStates(c, scratch.as_ptr(), d.pick(n, n + 1)))
             }
-            13 => {
-                let order = if valid { 1 + rng.below(3) as i32 } else { 9 };
-                (
-                    "GetRealOutputDerivatives",
-                    valid,
-                    s,
-                    t,
-                    lib.fmi2GetRealOutputDerivatives(c, [output].as_ptr(), 1, [order].as_ptr(), scratch.as_mut_ptr()),
-                )
+            _ => {
+                let order = d.derivative_order();
+                let status = lib.fmi2GetRealOutputDerivatives(c, [output].as_ptr(), 1, [order].as_ptr(), scratch.as_mut_ptr());
+                d.stays("GetRealOutputDerivatives", d.valid, status)
             }
-            14 => ("EnterEventMode", true, Event, t, lib.fmi2EnterEventMode(c)),
-            15 => ("EnterContinuousTimeMode", true, Continuous, t, lib.fmi2EnterContinuousTimeMode(c)),
-            16 => {
-                let mut info = sys::fmi2EventInfo::default();
-                ("NewDiscreteStates", true, s, t, lib.fmi2NewDiscreteStates(c, &mut info))
-            }
-            17 => {
-                let nx = if valid { n } else { n - 1 };
-                ("GetDerivatives", valid, s, t, lib.fmi2GetDerivatives(c, scratch.as_mut_ptr(), nx))
-            }
+        }
+    }
+}
+
+/// Slots 14 to 26 of [`Raw::random_call`]: Model Exchange, FMU states, partial derivatives and
+/// status queries.
+fn model_exchange_and_state_call(r: &Raw, d: &mut Draw, saved: &mut Vec<Saved>, slot: u64, scratch: &mut [f64]) -> Answer {
+    let (lib, c, t) = (&r.lib, r.c, d.t);
+    let (road, output, mass) = (r.vr(&first_road(r.model)), r.vr("body.z"), r.vr("body.mass"));
+    let n = scratch.len() - 1;
+    unsafe {
+        match slot {
+            14 => d.to("EnterEventMode", true, Event, t, lib.fmi2EnterEventMode(c)),
+            15 => d.to("EnterContinuousTimeMode", true, Continuous, t, lib.fmi2EnterContinuousTimeMode(c)),
+            16 => d.stays("NewDiscreteStates", true, lib.fmi2NewDiscreteStates(c, &mut sys::fmi2EventInfo::default())),
+            17 => d.stays("GetDerivatives", d.valid, lib.fmi2GetDerivatives(c, scratch.as_mut_ptr(), d.pick(n, n - 1))),
             18 => {
                 let (mut enter, mut terminate) = (1, 1);
-                ("CompletedIntegratorStep", true, s, t, lib.fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate))
+                d.stays("CompletedIntegratorStep", true, lib.fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate))
             }
             19 | 20 => {
                 let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
                 let status = lib.fmi2GetFMUstate(c, &mut state);
-                if status == OK {
-                    x.saved.push((state, s, t));
-                }
-                ("GetFMUstate", true, s, t, status)
+                d.saves("GetFMUstate", status, status == OK, state, saved)
             }
-            21 if !x.saved.is_empty() => {
-                // The saved calling-sequence state and time come back with the state.
-                let (state, saved_s, saved_t) = x.saved[rng.below(x.saved.len() as u64) as usize];
-                ("SetFMUstate", true, saved_s, saved_t, lib.fmi2SetFMUstate(c, state))
+            21 if !saved.is_empty() => {
+                let (state, saved_mode, saved_t) = d.saved_one(saved);
+                d.to("SetFMUstate", true, saved_mode, saved_t, lib.fmi2SetFMUstate(c, state))
             }
             21 | 22 => {
-                let known = if valid { road } else { mass };
+                let known = d.pick(road, mass);
                 let status =
                     lib.fmi2GetDirectionalDerivative(c, [output].as_ptr(), 1, [known].as_ptr(), 1, [1.0].as_ptr(), scratch.as_mut_ptr());
-                ("GetDirectionalDerivative", valid, s, t, status)
+                d.stays("GetDirectionalDerivative", d.valid, status)
             }
-            23 => ("GetContinuousStates", true, s, t, lib.fmi2GetContinuousStates(c, scratch.as_mut_ptr(), n)),
+            23 => d.stays("GetContinuousStates", true, lib.fmi2GetContinuousStates(c, scratch.as_mut_ptr(), n)),
             24 => {
                 let mut time = 0.0;
-                ("GetRealStatus", true, s, t, lib.fmi2GetRealStatus(c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut time))
+                d.stays("GetRealStatus", true, lib.fmi2GetRealStatus(c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut time))
             }
-            25 => ("GetNominalsOfContinuousStates", true, s, t, lib.fmi2GetNominalsOfContinuousStates(c, scratch.as_mut_ptr(), n)),
-            _ => ("CancelStep", true, s, t, lib.fmi2CancelStep(c)),
+            25 => d.stays("GetNominalsOfContinuousStates", true, lib.fmi2GetNominalsOfContinuousStates(c, scratch.as_mut_ptr(), n)),
+            _ => d.stays("CancelStep", true, lib.fmi2CancelStep(c)),
         }
     }
-}
-
-/// After a sequence: reset, then the same initialization and use as a fresh instance must give
-/// the same numbers bit for bit.
-fn still_works(x: &Subject, fresh: &Subject) {
-    let mut results = Vec::new();
-    for y in [x, fresh] {
-        let r = &y.r;
-        assert_eq!(unsafe { r.lib.fmi2Reset(r.c) }, OK, "{:?}", messages(&r.name));
-        r.initialize();
-        assert_eq!(r.set(&[&first_road(r.model)], &[0.01]), OK);
-        if y.cs {
-            for k in 0..20 {
-                assert_eq!(r.step(k as f64 * 0.01, 0.01), OK);
-            }
-            results.push(r.outputs());
-        } else {
-            assert_eq!(unsafe { r.lib.fmi2EnterContinuousTimeMode(r.c) }, OK);
-            let states = vec![0.003; y.states()];
-            let mut dx = vec![0.0; y.states()];
-            assert_eq!(unsafe { r.lib.fmi2SetContinuousStates(r.c, states.as_ptr(), states.len()) }, OK);
-            assert_eq!(unsafe { r.lib.fmi2GetDerivatives(r.c, dx.as_mut_ptr(), dx.len()) }, OK);
-            results.push(dx);
-        }
-    }
-    assert_eq!(results[0], results[1]);
 }
 
 #[test]
 fn random_call_sequences_get_the_answers_of_the_standard() {
-    let mut rng = Lcg(99);
-    let mut calls = 0;
-    let models = models();
-    for sequence in 0..2000 {
-        let model = models[sequence % models.len()];
-        let cs = sequence % 3 != 0;
-        let make = |name: String| Subject {
-            r: if cs { Raw::new(model, &name) } else { Raw::new_model_exchange(model, &name) },
-            cs,
-            saved: Vec::new(),
-        };
-        let mut x = make(format!("sequence-{sequence}"));
-        let fresh = make(format!("fresh-{sequence}"));
-        let (mut s, mut t) = (Instantiated, 0.0);
-        for _ in 0..40 {
-            let (function, valid, next, next_t, status) = random_call(&mut x, &mut rng, s, t);
-            let expected = if allowed(function, s, cs) && valid { OK } else { ERROR };
-            assert_eq!(
-                status,
-                expected,
-                "sequence {sequence} ({model}, {}): {function} in {s:?} with valid arguments {valid}: {:?}",
-                if cs { "CS" } else { "ME" },
-                messages(&x.r.name).last()
-            );
-            if status == OK {
-                (s, t) = (next, next_t);
-            }
-            calls += 1;
-        }
-        for (mut state, _, _) in std::mem::take(&mut x.saved) {
-            assert_eq!(unsafe { x.r.lib.fmi2FreeFMUstate(x.r.c, &mut state) }, OK);
-        }
-        still_works(&x, &fresh);
-    }
-    assert_eq!(calls, 80_000);
+    assert_eq!(random_call_sequences::<Raw>(99, 2000), 80_000);
 }
 
 /// Every output of a CS run of `model` over a moving road, as bits.

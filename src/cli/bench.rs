@@ -15,6 +15,7 @@ use clap::Args;
 use nalgebra::{DMatrix, DVector};
 use ridefmu::args;
 use ridefmu::loader::{Fmu, Functions, Instance};
+use ridefmu::master;
 use ridefmu::output::sci;
 use ridefmu_core::analysis::harmonic::{Wheel, response};
 use ridefmu_core::assembly::StateSpace;
@@ -55,7 +56,7 @@ pub struct BenchArgs {
 struct Cycles {
     rows: Vec<Value>,
     /// Model, retuning cost, plain cycle cost (ns).
-    retunes: Vec<(String, Stats, f64)>,
+    retunes: Vec<(Arc<Model>, Stats, f64)>,
     /// Model, fmpy wall time, plain cycle cost (ns), stop time (s).
     fmpy: Vec<(String, Result<f64>, f64, f64)>,
 }
@@ -509,6 +510,7 @@ impl BenchArgs {
             "accuracy": self.accuracy_section(),
             "retune": retune_section(&cycles.retunes),
             "fmpy": fmpy_section(&cycles.fmpy),
+            "master": self.master_section(&cycles, repetitions, iterations / 20)?,
         });
         self.write(report)
     }
@@ -568,7 +570,7 @@ impl BenchArgs {
                 continue;
             }
             let retune = retune_cost(&fmu, model, repetitions, iterations / 20)?;
-            cycles.retunes.push((model.name.clone(), retune, fmu_ns.median));
+            cycles.retunes.push((model.clone(), retune, fmu_ns.median));
             let stop = if self.quick { 1.0 } else { 100.0 };
             cycles.fmpy.push((model.name.clone(), fmpy_run(&self.python, &path, stop), fmu_ns.median, stop));
         }
@@ -606,6 +608,44 @@ impl BenchArgs {
         rows
     }
 
+    /// Section 5: a whole communication step of the co-simulation master (Road FMU, then the
+    /// car FMU fed the road's values and slopes), beside the car's own cycle of section 1.
+    fn master_section(&self, cycles: &Cycles, repetitions: usize, iterations: usize) -> Result<Vec<Value>> {
+        println!(
+            "\n5. Co-simulation master step (Road FMU step, car FMU inputs, step and outputs) on a harmonic road, h = 1 ms, ns per step"
+        );
+        let mut rows = Vec::new();
+        for (model, _, car_cycle) in &cycles.retunes {
+            let name = &model.name;
+            let h = 1e-3;
+            let duration = ((repetitions + 1) * iterations + 1) as f64 * h;
+            let mut options = master::Options::new("harmonic".into(), 50.0 / 3.6, duration, self.fmu_dir.clone());
+            options.step = Some(h);
+            let fmus = master::Fmus::open(model, &options)?;
+            let mut run = master::Master::new(model, &fmus, &options)?;
+            let mut failure = None;
+            let step = time_per_iteration(repetitions, iterations, |_| {
+                if failure.is_none() {
+                    failure = run.step().err();
+                }
+            });
+            if let Some(e) = failure {
+                return Err(e);
+            }
+            println!(
+                "{:<16} {:>8.1} [{:.1}-{:.1}]  (the car's cycle: {:.1}, {:.2} times)",
+                name,
+                step.median,
+                step.low,
+                step.high,
+                car_cycle,
+                step.median / car_cycle
+            );
+            rows.push(json!({"model": name, "step_ns": step.json(), "car_cycle_ns": car_cycle}));
+        }
+        Ok(rows)
+    }
+
     fn write(&self, report: Value) -> Result<()> {
         std::fs::write(&self.out, serde_json::to_string_pretty(&report).expect("JSON")).map_err(|e| Error::io(&self.out, e))?;
         println!("\n{}", self.out.display());
@@ -614,10 +654,11 @@ impl BenchArgs {
 }
 
 /// Section 3: what retuning costs.
-fn retune_section(retunes: &[(String, Stats, f64)]) -> Vec<Value> {
+fn retune_section(retunes: &[(Arc<Model>, Stats, f64)]) -> Vec<Value> {
     println!("\n3. Retuning: fmi2SetReal of a damping plus fmi2DoStep (new Φ, Γ, S by the matrix exponential), ns per cycle");
     let mut rows = Vec::new();
-    for (name, retune, cycle) in retunes {
+    for (model, retune, cycle) in retunes {
+        let name = &model.name;
         println!(
             "{:<16} {:>10.0} [{:.0}-{:.0}]  ({:.0} times a plain cycle)",
             name,

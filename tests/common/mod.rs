@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 pub mod fmi3;
+pub mod fuzz;
 
 use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
@@ -222,28 +223,6 @@ impl Lcg {
     pub fn between(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * (self.next() as f64 / (1u64 << 53) as f64)
     }
-}
-
-/// A damaged or random copy of a serialized FMU state, the kind of damage chosen by `case`:
-/// a flipped bit, a truncation, appended bytes, two overwritten bytes, or random bytes.
-pub fn mutated(valid: &[u8], rng: &mut Lcg, case: usize) -> Vec<u8> {
-    let mut blob = valid.to_vec();
-    match case % 5 {
-        0 => {
-            let i = rng.next() as usize % blob.len();
-            blob[i] ^= 1 << (rng.next() % 8);
-        }
-        1 => blob.truncate(rng.next() as usize % blob.len()),
-        2 => blob.extend((0..rng.next() % 64).map(|_| rng.next() as u8)),
-        3 => {
-            let i = rng.next() as usize % blob.len();
-            blob[i] = rng.next() as u8;
-            let j = rng.next() as usize % blob.len();
-            blob[j] = rng.next() as u8;
-        }
-        _ => blob = (0..rng.next() % 400).map(|_| rng.next() as u8).collect(),
-    }
-    blob
 }
 
 /// The elevation input of a model's first road.

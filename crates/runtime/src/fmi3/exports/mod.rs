@@ -39,6 +39,12 @@ mod model_exchange;
 mod states;
 mod values;
 
+// One namespace of every fmi3* function, as the headers have it.
+pub use co_simulation::*;
+pub use model_exchange::*;
+pub use states::*;
+pub use values::*;
+
 /// The body of a function of a capability these FMUs do not have.
 fn refuse(why: &str) -> Result<()> {
     Err(why.into())

@@ -1,0 +1,34 @@
+//! The command line as a user outside the checkout meets it.
+
+use std::process::Command;
+
+/// Bare `ridefmu` anywhere but its checkout prints the help, fails, and leaves the folder as
+/// it was (it used to package every FMU into `./fmu`, over whatever was there).
+#[test]
+fn bare_ridefmu_outside_the_checkout_prints_help_and_writes_nothing() {
+    let here = std::env::temp_dir().join(format!("ridefmu-bare-{}", std::process::id()));
+    std::fs::create_dir_all(here.join("fmu")).unwrap();
+    std::fs::write(here.join("fmu/mine.fmu"), b"a user's file").unwrap();
+    let output = Command::new(env!("CARGO_BIN_EXE_ridefmu")).current_dir(&here).output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("Usage:") && stderr.contains("package"), "{stderr}");
+    assert!(output.stdout.is_empty());
+    let mut left: Vec<_> = walk(&here);
+    left.sort();
+    assert_eq!(left, [here.join("fmu"), here.join("fmu/mine.fmu")]);
+    assert_eq!(std::fs::read(here.join("fmu/mine.fmu")).unwrap(), b"a user's file");
+    std::fs::remove_dir_all(&here).unwrap();
+}
+
+fn walk(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
+    let mut found = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            found.extend(walk(&path));
+        }
+        found.push(path);
+    }
+    found
+}
