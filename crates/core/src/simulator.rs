@@ -411,7 +411,7 @@ mod tests {
     use super::*;
 
     fn shipped_and_example_models() -> Vec<Model> {
-        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/models");
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/models");
         let examples = std::fs::read_dir(&folder).expect("the example model files").map(|entry| {
             let path = entry.expect("an example model file").path();
             let text = std::fs::read_to_string(&path).expect("an example model file");
