@@ -22,7 +22,6 @@ use super::plot::{self, Series};
 use super::shared::SpeedArg;
 
 #[derive(Args)]
-#[command(mut_arg("speed", |a| a.default_value("50km/h")))]
 pub struct CompareArgs {
     /// A shipped car model's name.
     model: String,

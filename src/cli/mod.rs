@@ -59,11 +59,13 @@ pub enum Command {
     /// API, with a CSV of every output, a figure and a ride summary (RMS, Wk-weighted RMS, peak
     /// and VDV of body.a, RMS deflections and tire loads, lift-offs).
     #[command(after_help = "Example:\n  ridefmu simulate HalfCar --road iso8608:D --speed 80km/h --duration 60 --plot run.svg")]
+    #[command(mut_arg("speed", |a| a.default_value("50km/h").required(false)))]
     Simulate(simulate::SimulateArgs),
     /// Passive against every control law on one ISO 8608 road: RMS and Wk body acceleration,
     /// suspension travel and dynamic tire load (ideal laws exact, semi-active ones
     /// co-simulated), and a carpet plot over the skyhook gain and the passive damping.
     #[command(after_help = "Example:\n  ridefmu compare QuarterCar2DOF --road-class C --speed 50km/h --plot compare.svg")]
+    #[command(mut_arg("speed", |a| a.default_value("50km/h").required(false)))]
     Compare(compare::CompareArgs),
     /// Reproduce the thesis' chapter 3 as one page (index.html and report.md) with figures.
     #[command(after_help = "Example:\n  ridefmu report --out report   # then open report/index.html")]

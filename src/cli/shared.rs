@@ -27,7 +27,8 @@ impl ModelArgs {
 }
 
 /// The vehicle speed; a command gives it a default with
-/// `#[command(mut_arg("speed", |a| a.default_value(...)))]`.
+/// `#[command(mut_arg("speed", |a| a.default_value(...)))]` on its variant of `cli::Command`
+/// (on the command's own `Args` it would come before the flattened group's arguments exist).
 #[derive(Args)]
 pub struct SpeedArg {
     /// Vehicle speed: 13.9 (m/s), 13.9m/s or 50km/h.

@@ -18,7 +18,6 @@ use super::plot;
 use super::shared::{ModelArgs, SpeedArg};
 
 #[derive(Args)]
-#[command(mut_arg("speed", |a| a.default_value("50km/h")))]
 pub struct SimulateArgs {
     #[command(flatten)]
     model: ModelArgs,

@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use quick_xml::events::Event;
 
-use ridefmu_core::error::{Error, Result};
+use ridefmu_core::error::{Error, FailedCall, Result};
 use ridefmu_runtime::fmi2::{
     fmi2Boolean, fmi2CallbackFunctions, fmi2CoSimulation, fmi2Component, fmi2ComponentEnvironment, fmi2False, fmi2Integer, fmi2Real,
     fmi2Status, fmi2String, fmi2True, fmi2Type, fmi2ValueReference, fmi2Warning,
@@ -311,12 +311,12 @@ impl<'a> Instance<'a> {
             )
         };
         if component.is_null() {
-            return Err(Error::Call {
+            return Err(Error::Call(Box::new(FailedCall {
                 unit: fmu.model_name.clone(),
                 function: "fmi2Instantiate".into(),
                 status: None,
                 message: environment.messages.borrow().join("; "),
-            });
+            })));
         }
         Ok(Instance { fmu, component, environment, _callbacks: callbacks })
     }
@@ -330,7 +330,12 @@ impl<'a> Instance<'a> {
             return Ok(());
         }
         let last = self.environment.messages.borrow().last().cloned().unwrap_or_default();
-        Err(Error::Call { unit: self.fmu.model_name.clone(), function: function.into(), status: Some(status), message: last })
+        Err(Error::Call(Box::new(FailedCall {
+            unit: self.fmu.model_name.clone(),
+            function: function.into(),
+            status: Some(status),
+            message: last,
+        })))
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> Result<()> {

@@ -86,8 +86,14 @@ def parameters(model, overrides):
 
 
 def log_uniform(rng, size, low=1e-12, high=1e3):
-    """Random signs and magnitudes spread evenly in log between low and high."""
-    return rng.choice([-1.0, 1.0], size) * np.exp(rng.uniform(math.log(low), math.log(high), size))
+    """Random signs and magnitudes spread evenly in log between low and high. The power is
+    taken in mpmath and rounded once: numpy's exp differs in the last bit between processors
+    (its SIMD editions), which would make the data, and the references' key, machine-dependent."""
+    signs = rng.choice([-1.0, 1.0], size)
+    with mpmath.workdps(30):
+        exponents = rng.uniform(float(mpmath.log(low)), float(mpmath.log(high)), size)
+        magnitudes = [float(mpmath.exp(mpmath.mpf(float(e)))) for e in exponents]
+    return signs * np.array(magnitudes)
 
 
 def data(model, experiment, rng):

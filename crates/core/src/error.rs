@@ -29,16 +29,29 @@ pub enum Error {
     /// An argument or a call that is not allowed; the message says which and why.
     #[error("{0}")]
     Invalid(String),
-    /// A unit's function (an FMU's C function) that failed: the unit, the function, the status
-    /// it returned (none when it made no instance) and what the unit logged.
-    #[error("{}", call_text(unit, function, *status, message))]
-    Call { unit: String, function: String, status: Option<u32>, message: String },
+    /// A unit's function (an FMU's C function) that failed. Boxed: a `Result` of this type is
+    /// what the FMU's per-step calls return, and its `Ok` stays a one-byte tag that way.
+    #[error("{0}")]
+    Call(Box<FailedCall>),
 }
 
-fn call_text(unit: &str, function: &str, status: Option<u32>, message: &str) -> String {
-    match status {
-        Some(status) => format!("{unit} {function} returned status {status}: {message}"),
-        None => format!("{unit}: {function} failed: {message}"),
+/// A failed call of a unit's function: the unit, the function, the status it returned (none
+/// when it made no instance) and what the unit logged.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FailedCall {
+    pub unit: String,
+    pub function: String,
+    pub status: Option<u32>,
+    pub message: String,
+}
+
+impl std::fmt::Display for FailedCall {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        let FailedCall { unit, function, status, message } = self;
+        match status {
+            Some(status) => write!(f, "{unit} {function} returned status {status}: {message}"),
+            None => write!(f, "{unit}: {function} failed: {message}"),
+        }
     }
 }
 
