@@ -179,14 +179,14 @@ derivatives.</p>
         inputs = model.inputs.iter().map(|i| i.name.as_str()).collect::<Vec<_>>().join(", "),
     );
     for (i, e) in model.elements.iter().enumerate() {
-        let damping = e.damping.map_or("(Rayleigh only)".to_string(), |d| model.parameters[d].name.clone());
+        let damping = e.damping.as_ref().map_or("(Rayleigh only)".to_string(), |d| d.names(&model.parameters));
         let _ = writeln!(
             html,
             "<tr><td>{}</td><td>{:?}</td><td><code>{}</code></td><td>{}</td><td>{}</td></tr>",
             escape(&e.label),
             e.kind,
             escape(&geometry(model, i)),
-            model.parameters[e.stiffness].name,
+            e.stiffness.names(&model.parameters),
             damping
         );
     }

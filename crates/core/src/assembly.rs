@@ -25,7 +25,9 @@ pub struct Mechanics {
     pub feedback: DMatrix<f64>,
 }
 
-/// Each element's stiffness `k`, effective damping `c + β k` and geometry vector `g`.
+/// Each element's stiffness `k`, effective damping `c + β k` and geometry vector `g`; of a
+/// nonlinear element, its linearization about the static equilibrium (each characteristic's
+/// slope at 0, see [`crate::model::Curve::slope_at_zero`]).
 pub struct ElementValues {
     pub stiffness: f64,
     pub damping: f64,
@@ -38,8 +40,8 @@ pub fn element_values(model: &Model, parameters: &[f64]) -> Vec<ElementValues> {
         .elements
         .iter()
         .map(|e| {
-            let k = parameters[e.stiffness];
-            let c = e.damping.map_or(0.0, |d| parameters[d]);
+            let k = e.stiffness.curve(parameters).slope_at_zero();
+            let c = e.damping.as_ref().map_or(0.0, |d| d.curve(parameters).slope_at_zero());
             ElementValues { stiffness: k, damping: c + beta * k, geometry: geometry_vector(model, &e.geometry, parameters) }
         })
         .collect()
@@ -58,6 +60,12 @@ impl Mechanics {
     /// `K = Σ k g gᵀ`, `C = Σ (c + β k) g gᵀ + α M`, and the road terms of the elements that
     /// rest on a road (`e = g·q - z_road`).
     pub fn assemble(model: &Model, parameters: &[f64]) -> Mechanics {
+        Mechanics::with_values(model, parameters, &element_values(model, parameters))
+    }
+
+    /// [`Mechanics::assemble`] with the elements' values given (a nonlinear model's in one of
+    /// its regions).
+    pub fn with_values(model: &Model, parameters: &[f64], values: &[ElementValues]) -> Mechanics {
         let n = model.dof();
         let roads = model.roads.len();
         let mass = DVector::from_iterator(n, model.coordinates.iter().map(|c| parameters[c.inertia]));
@@ -66,7 +74,7 @@ impl Mechanics {
         let mut road_stiffness = DMatrix::zeros(n, roads);
         let mut road_damping = DMatrix::zeros(n, roads);
         let mut stiffness_factor = DMatrix::zeros(model.elements.len(), n);
-        for (row, (e, v)) in model.elements.iter().zip(element_values(model, parameters)).enumerate() {
+        for (row, (e, v)) in model.elements.iter().zip(values).enumerate() {
             stiffness_factor.row_mut(row).copy_from(&(v.geometry.transpose() * v.stiffness.sqrt()));
             let ggt = &v.geometry * v.geometry.transpose();
             stiffness += &ggt * v.stiffness;
@@ -76,10 +84,9 @@ impl Mechanics {
                 road_damping.column_mut(r).axpy(v.damping, &v.geometry, 1.0);
             }
         }
-        let elements = element_values(model, parameters);
         let mut feedback = DMatrix::zeros(n, n);
         for f in &model.feedback {
-            feedback += &elements[f.element].geometry * geometry_vector(model, &f.geometry, parameters).transpose() * parameters[f.gain];
+            feedback += &values[f.element].geometry * geometry_vector(model, &f.geometry, parameters).transpose() * parameters[f.gain];
         }
         Mechanics { mass, damping, stiffness, road_stiffness, road_damping, stiffness_factor, feedback }
     }
@@ -97,8 +104,13 @@ pub struct StateSpace {
 
 impl StateSpace {
     pub fn new(model: &Model, parameters: &[f64]) -> StateSpace {
-        let mech = Mechanics::assemble(model, parameters);
-        let elements = element_values(model, parameters);
+        StateSpace::with_values(model, parameters, &element_values(model, parameters))
+    }
+
+    /// [`StateSpace::new`] with the elements' values given (a nonlinear model's in one of its
+    /// regions, the constant forces there apart).
+    pub fn with_values(model: &Model, parameters: &[f64], elements: &[ElementValues]) -> StateSpace {
+        let mech = Mechanics::with_values(model, parameters, elements);
         let n = model.dof();
         let m = model.inputs.len();
         let inv_mass = mech.mass.map(|x| 1.0 / x);
@@ -146,6 +158,7 @@ impl StateSpace {
                         d[(row, velocity(r))] = -1.0;
                     }
                 }
+                Quantity::Contact(_) => {}
                 Quantity::TireForce(e) => {
                     let v = &elements[e];
                     c.view_mut((row, 0), (1, n)).copy_from(&(v.geometry.transpose() * -v.stiffness));

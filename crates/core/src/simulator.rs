@@ -9,6 +9,7 @@ use crate::assembly::{Mechanics, Modes, StateSpace};
 use crate::engine::{Discrete, LANES, Layout, Panels, Product, StepCache, panels_for};
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::piecewise::{Piecewise, Region};
 
 /// `y = C x + D u`: an output that is a state (a mass's displacement or velocity) is read from
 /// it, the others are multiplied, all at once, into the cells after `z` (see [`Simulator`]):
@@ -89,6 +90,8 @@ pub struct Snapshot {
     pub inputs: Vec<f64>,
     pub input_slopes: Vec<f64>,
     pub time: f64,
+    /// A nonlinear model's region (see [`Piecewise`]); empty for a linear one.
+    pub region: Region,
 }
 
 #[derive(Clone, Debug)]
@@ -112,6 +115,9 @@ pub struct Simulator {
     derived: Derived,
     modes: Option<Modes>,
     steps: StepCache,
+    /// A nonlinear model's regions and their systems; `None` for a linear model, whose steps
+    /// go through `steps` alone.
+    piecewise: Option<Box<Piecewise>>,
 }
 
 impl Simulator {
@@ -125,7 +131,6 @@ impl Simulator {
         Simulator {
             cells: vec![0.0; layout.len() + derived.outputs.cells()],
             derived,
-            model,
             parameters,
             start: vec![0.0; n],
             layout,
@@ -136,6 +141,8 @@ impl Simulator {
             time: 0.0,
             modes: None,
             steps: StepCache::default(),
+            piecewise: Piecewise::new(&model, &model.defaults()).map(Box::new),
+            model,
         }
     }
 
@@ -161,6 +168,7 @@ impl Simulator {
             }
             candidate[i] = value;
         }
+        self.model.check_characteristics(&candidate)?;
         let state_space = StateSpace::new(&self.model, &candidate);
         if !state_space.is_finite() {
             let names: Vec<String> = changes.iter().map(|&(i, v)| format!("{} = {v}", self.model.parameters[i].name)).collect();
@@ -171,7 +179,31 @@ impl Simulator {
         self.derived = Derived::new(state_space, &self.sources);
         self.modes = None;
         self.steps.clear();
+        if self.piecewise.is_some() {
+            let mut piecewise = Piecewise::new(&self.model, &self.parameters).map(Box::new);
+            if let Some(p) = &mut piecewise {
+                p.locate(&self.cells[..self.layout.len()])?;
+            }
+            self.piecewise = piecewise;
+        }
         Ok(())
+    }
+
+    /// Whether the model is nonlinear (stepped by [`Piecewise`]).
+    pub fn is_nonlinear(&self) -> bool {
+        self.piecewise.is_some()
+    }
+
+    /// How many event indicators the model has for Model Exchange (0 for a linear one).
+    pub fn event_indicators(&self) -> usize {
+        self.piecewise.as_ref().map_or(0, |p| p.event_indicators())
+    }
+
+    /// The event indicators at the present state and inputs (see [`Piecewise::indicators`]).
+    pub fn indicators(&self, out: &mut [f64]) {
+        if let Some(p) = &self.piecewise {
+            p.indicators(&self.cells[..self.layout.len()], out);
+        }
     }
 
     pub fn start(&self, i: usize) -> f64 {
@@ -260,7 +292,11 @@ impl Simulator {
     pub fn outputs(&mut self) -> &[f64] {
         let outputs = &mut self.derived.outputs;
         if !outputs.fresh {
-            outputs.refresh(&mut self.cells, self.layout);
+            match &mut self.piecewise {
+                Some(p) => nonlinear_outputs(p, &mut self.cells, self.layout, &self.sources),
+                None => outputs.refresh(&mut self.cells, self.layout),
+            }
+            outputs.fresh = true;
         }
         &self.cells
     }
@@ -278,12 +314,20 @@ impl Simulator {
 
     /// `ẋ_j = A_j x + B_j u`.
     pub fn state_derivative(&mut self, j: usize) -> f64 {
-        self.derived.rates.row(j, &self.cells[..self.layout.len()])
+        match &mut self.piecewise {
+            // The region the state lies in: Model Exchange has no memory of one.
+            Some(p) => p.derivatives(&self.cells[..self.layout.len()]).map_or(f64::NAN, |dx| dx[j]),
+            None => self.derived.rates.row(j, &self.cells[..self.layout.len()]),
+        }
     }
 
     /// The `order`-th time derivative of output `i` now, with the inputs moving at their set
     /// slopes: `y⁽ᵏ⁾ = C Aᵏ x + C Aᵏ⁻¹ B u + C Aᵏ⁻² B u̇ + D u⁽ᵏ⁾` (`u⁽ᵏ⁾ = 0` for `k ≥ 2`).
-    pub fn output_derivative(&self, i: usize, order: u32) -> f64 {
+    pub fn output_derivative(&mut self, i: usize, order: u32) -> f64 {
+        if let Some(p) = &mut self.piecewise {
+            let z = &self.cells[..self.layout.len()];
+            return p.locate(z).and_then(|()| p.output_derivative(z, &self.du, i, order)).unwrap_or(f64::NAN);
+        }
         let n = self.model.states.len();
         let x = DVector::from_column_slice(self.state());
         let u = DVector::from_column_slice(self.inputs());
@@ -329,6 +373,17 @@ impl Simulator {
     /// size, moving inputs, or why it cannot be taken.
     #[inline(never)]
     fn step_otherwise(&mut self, start: f64, h: f64) -> Result<()> {
+        if let Some(p) = &mut self.piecewise {
+            if !(h > 0.0 && h <= f64::MAX) {
+                return Err(Error::Step(format!("the step size {h} is not a finite positive number")));
+            }
+            p.step(&mut self.cells[..self.layout.len()], &self.du, h)?;
+            self.du.iter_mut().for_each(|d| *d = 0.0);
+            self.sloped = false;
+            self.derived.moved();
+            self.time = start + h;
+            return Ok(());
+        }
         // The discretization checks the step size (a cached one has been checked).
         let (ss, outputs) = (&self.derived.state_space, &self.derived.outputs.rows);
         self.steps.prepare(h, || Discrete::try_new(&ss.a, &ss.b, h, outputs.rows()))?;
@@ -370,6 +425,7 @@ impl Simulator {
             inputs: self.inputs().to_vec(),
             input_slopes: self.du.clone(),
             time: self.time,
+            region: self.piecewise.as_ref().map_or_else(Vec::new, |p| p.region.clone()),
         }
     }
 
@@ -397,7 +453,27 @@ impl Simulator {
         sim.du.copy_from_slice(&s.input_slopes);
         sim.sloped = sim.du.iter().any(|d| *d != 0.0);
         sim.time = s.time;
+        if let Some(p) = &mut sim.piecewise {
+            if !p.admits(&s.region) {
+                return Err(Error::Invalid(format!("the saved region does not fit {}", sim.model.name)));
+            }
+            p.region = s.region.clone();
+        } else if !s.region.is_empty() {
+            return Err(Error::Invalid(format!("the saved state has a region, and {} is linear", sim.model.name)));
+        }
         Ok(sim)
+    }
+}
+
+/// A nonlinear model's outputs into `cells` (see [`Simulator`]): at their sources, the states
+/// read from `z`, the others after it.
+fn nonlinear_outputs(piecewise: &mut Piecewise, cells: &mut [f64], layout: Layout, sources: &[u32]) {
+    let (z, products) = cells.split_at_mut(layout.len());
+    let values = piecewise.locate(z).and_then(|()| piecewise.outputs(z));
+    for (value, &source) in values.iter().flatten().zip(sources) {
+        if let Some(cell) = (source as usize).checked_sub(layout.len()).and_then(|k| products.get_mut(k)) {
+            *cell = *value;
+        }
     }
 }
 
@@ -411,7 +487,7 @@ mod tests {
     use super::*;
 
     fn shipped_and_example_models() -> Vec<Model> {
-        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/models");
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/models");
         let examples = std::fs::read_dir(&folder).expect("the example model files").map(|entry| {
             let path = entry.expect("an example model file").path();
             let text = std::fs::read_to_string(&path).expect("an example model file");

@@ -4,10 +4,12 @@
 //! this description by generic code. Models are read from model files ([`file`]); the shipped
 //! ones are model files too ([`crate::models`]).
 
+pub mod characteristic;
 pub mod expr;
 pub mod file;
 
 use crate::si::Unit;
+pub use characteristic::{Characteristic, Curve};
 pub use expr::Expr;
 
 /// How a coordinate moves; fixes its variable names and units.
@@ -115,6 +117,9 @@ pub enum ElementKind {
     AntiRoll,
     /// Any other spring and damper (a seat cushion, a cab mount): outputs its deflection.
     Spring,
+    /// A spring that acts only in compression beyond its clearance: outputs its deflection and
+    /// its force.
+    BumpStop,
 }
 
 impl ElementKind {
@@ -134,7 +139,7 @@ impl ElementKind {
     }
 
     pub fn has_force_output(self) -> bool {
-        self == ElementKind::Tire
+        matches!(self, ElementKind::Tire | ElementKind::BumpStop)
     }
 
     /// A suspension carries an actuator input and reports its damper velocity.
@@ -146,8 +151,9 @@ impl ElementKind {
 /// A geometry vector `g` as its non-zero entries `(coordinate index, coefficient)`.
 pub type Geometry = Vec<(usize, Expr)>;
 
-/// A linear spring `k` with a parallel damper `c` whose extension is `e = g·q - z_road` (the
-/// road term only where `road` is set).
+/// A spring with a parallel damper whose extension is `e = g·q - z_road` (the road term only
+/// where `road` is set): it resists with `f_k(e) + f_c(ė)`, the characteristics linear or not;
+/// a tire with lift-off resists with at most its static load.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Element {
     /// Name prefix of the element's parameters and outputs ("front.suspension").
@@ -157,8 +163,17 @@ pub struct Element {
     pub geometry: Geometry,
     /// Index of the road input the element rests on.
     pub road: Option<usize>,
-    pub stiffness: usize,
-    pub damping: Option<usize>,
+    pub stiffness: Characteristic,
+    pub damping: Option<Characteristic>,
+    /// A tire that can leave the road: the parameter of its static load.
+    pub liftoff: Option<usize>,
+}
+
+impl Element {
+    /// Whether the element is linear: linear characteristics and no lift-off.
+    pub fn is_linear(&self) -> bool {
+        self.stiffness.is_linear() && self.damping.as_ref().is_none_or(Characteristic::is_linear) && self.liftoff.is_none()
+    }
 }
 
 /// A road input: the elevation and vertical velocity of the road under one wheel.
@@ -211,8 +226,11 @@ pub enum Quantity {
     Deflection(usize),
     /// Its rate `ė` (the damper's velocity).
     DeflectionRate(usize),
-    /// Dynamic tire load `-(k e + c_eff ė)` of an element.
+    /// Dynamic load `-(f_k(e) + f_c(ė))` of a tire or a bump stop (`-(k e + c_eff ė)` where
+    /// linear), bounded below by minus the static load of a tire that can lift off.
     TireForce(usize),
+    /// 1 while a tire that can lift off is on the road, 0 while it is in the air.
+    Contact(usize),
     /// Displacement, velocity or acceleration (order 0, 1, 2) of a point.
     Point(usize, u8),
 }
@@ -265,6 +283,8 @@ pub struct Model {
     pub feedback: Vec<Feedback>,
     pub alpha: usize,
     pub beta: usize,
+    /// The parameter `gravity`, in a model with a tire that can lift off.
+    pub gravity: Option<usize>,
     /// Names and units of the state vector `x = [q, q̇]`.
     pub states: Vec<(String, Unit)>,
     pub inputs: Vec<Input>,
@@ -282,6 +302,26 @@ impl Model {
 
     pub fn output(&self, name: &str) -> Option<usize> {
         self.outputs.iter().position(|o| o.name == name)
+    }
+
+    /// Whether every element is linear (the model is then exactly as models were before
+    /// nonlinear elements: same variables, same numbers).
+    pub fn is_linear(&self) -> bool {
+        self.elements.iter().all(Element::is_linear)
+    }
+
+    /// Checks that every characteristic at `parameters` is one its element can have (see
+    /// [`Characteristic::check`]).
+    pub fn check_characteristics(&self, parameters: &[f64]) -> crate::error::Result<()> {
+        use characteristic::Acting;
+        let names = |p: usize| self.parameters[p].name.clone();
+        for e in &self.elements {
+            e.stiffness.check(&e.name, Acting::Stiffness, parameters, &names)?;
+            if let Some(d) = &e.damping {
+                d.check(&e.name, Acting::Damping, parameters, &names)?;
+            }
+        }
+        Ok(())
     }
 
     pub fn defaults(&self) -> Vec<f64> {
@@ -371,16 +411,33 @@ impl Model {
                 (ElementKind::Tire, _) => format!("Deflection of the {label}: wheel minus road, positive = extension (unloading)"),
                 (ElementKind::Suspension, Some(_)) => format!("Deflection of the {label}: body minus road, positive = extension"),
                 (ElementKind::Suspension, None) => format!("Deflection of the {label}: body point minus wheel, positive = extension"),
+                (ElementKind::BumpStop, _) => {
+                    format!("Deflection of the {label}, positive = extension; in contact below minus its clearance")
+                }
                 _ => format!("Deflection of the {label}, positive = extension"),
             };
             outputs.push(Output { name: format!("{}.deflection", e.name), unit: Unit::M, description, quantity: Quantity::Deflection(i) });
         }
         for (i, e) in self.elements.iter().enumerate().filter(|(_, e)| e.kind.has_force_output()) {
+            let description = match (e.kind, e.liftoff, e.is_linear()) {
+                (ElementKind::BumpStop, ..) => format!("Force of the {}, positive in compression (0 out of contact)", e.label),
+                (_, Some(_), _) => format!(
+                    "Dynamic load of the {} on the road, -(f_k(e) + f_c(de/dt)), positive = more load; not below minus its static load (lift-off)",
+                    e.label
+                ),
+                (_, None, true) => {
+                    format!("Dynamic load of the {} on the road, -(k e + (c + beta k) de/dt), positive = more load", e.label)
+                }
+                (_, None, false) => format!("Dynamic load of the {} on the road, -(f_k(e) + f_c(de/dt)), positive = more load", e.label),
+            };
+            outputs.push(Output { name: format!("{}.force", e.name), unit: Unit::N, description, quantity: Quantity::TireForce(i) });
+        }
+        for (i, e) in self.elements.iter().enumerate().filter(|(_, e)| e.liftoff.is_some()) {
             outputs.push(Output {
-                name: format!("{}.force", e.name),
-                unit: Unit::N,
-                description: format!("Dynamic load of the {} on the road, -(k e + (c + beta k) de/dt), positive = more load", e.label),
-                quantity: Quantity::TireForce(i),
+                name: format!("{}.contact", e.name),
+                unit: Unit::One,
+                description: format!("Whether the {} is on the road: 1 in contact, 0 lifted off", e.label),
+                quantity: Quantity::Contact(i),
             });
         }
         for (i, e) in self.elements.iter().enumerate().filter(|(_, e)| e.kind.has_actuator()) {

@@ -295,6 +295,8 @@ impl Unit for Car {
             inputs: r.f64s()?,
             input_slopes: r.f64s()?,
             time: r.f64()?,
+            // Linear: the FMU layers serve linear models only (see `Definition::from_resource`).
+            region: Vec::new(),
         };
         let sim = Simulator::restore(self.sim.model().clone(), &snapshot)?;
         Ok(Car { table: self.table.clone(), sim, cell_of: self.cell_of.clone() })

@@ -46,7 +46,18 @@ impl Definition {
                 "{file}: unknown unit {:?} (this library serves Road, SuspensionController and car model files)",
                 named.unit
             ))),
-            Err(_) => Ok(Definition::car(models::parse(file, text)?, text)),
+            Err(_) => {
+                let model = models::parse(file, text)?;
+                // The core steps nonlinear models exactly; the FMU layers do not serve them yet
+                // (event indicators, partial derivatives and FMU states by region).
+                if let Some(e) = model.elements.iter().find(|e| !e.is_linear()) {
+                    return Err(Error::Invalid(format!(
+                        "{file}: element {} is nonlinear (a characteristic table, an asymmetric damper, a bump stop or lift-off): this version packages, simulates and analyses linear models only",
+                        e.name
+                    )));
+                }
+                Ok(Definition::car(model, text))
+            }
         }
     }
 

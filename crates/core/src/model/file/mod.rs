@@ -8,9 +8,12 @@ use std::ops::Range;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::{Bound, Coordinate, Element, ElementKind, Expr, Geometry, InputKind, Model, Motion, Parameter, Point, Quantity, Road};
+mod elements;
+
+use super::{Bound, Coordinate, Element, Expr, Geometry, InputKind, Model, Motion, Parameter, Point, Quantity, Road};
 use crate::error::{Diagnostic, Error, Result};
 use crate::si::Unit;
+use elements::ElementEntry;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -32,6 +35,7 @@ struct File {
     points: Vec<PointEntry>,
     #[serde(default)]
     rayleigh: RayleighEntry,
+    gravity: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -71,18 +75,6 @@ struct RoadEntry {
     position: Option<Spanned<Coefficient>>,
     #[serde(default)]
     track: String,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ElementEntry {
-    name: Spanned<String>,
-    kind: Spanned<String>,
-    label: Option<String>,
-    geometry: GeometryEntry,
-    road: Option<Spanned<String>>,
-    stiffness: Spanned<f64>,
-    damping: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -168,15 +160,9 @@ impl Parameters {
     }
 }
 
-/// An element as far as its parameters: its geometry and road come once every parameter and
-/// road is known.
-struct ElementParameters {
-    name: String,
-    kind: ElementKind,
-    label: String,
-    stiffness: usize,
-    damping: Option<usize>,
-}
+/// By element: where it can lift off, the parameter of its static load and whether the file
+/// gives that load.
+type Liftoffs = Vec<Option<(usize, bool)>>;
 
 /// What geometry coefficients and road positions may refer to.
 struct Scope {
@@ -262,6 +248,7 @@ impl Builder<'_> {
         // by order — but expressions are resolved against the full list below.
         let element_parameters = file.elements.iter().map(|e| self.element_parameters(e, &mut parameters)).collect::<Result<Vec<_>>>()?;
         let (alpha, beta) = self.rayleigh(&file, &mut parameters)?;
+        let (gravity, liftoffs) = self.liftoff_parameters(&file, &mut parameters)?;
         let scope = Scope {
             parameters: parameters.list.iter().map(|p| p.name.clone()).collect(),
             coordinates: coordinates.iter().map(|c| c.names()[0].clone()).collect(),
@@ -271,7 +258,8 @@ impl Builder<'_> {
             .elements
             .iter()
             .zip(element_parameters)
-            .map(|(e, made)| self.element(e, made, &roads, &scope))
+            .zip(&liftoffs)
+            .map(|((e, made), liftoff)| self.element(e, made, &roads, &scope, liftoff.map(|(p, _)| p)))
             .collect::<Result<Vec<_>>>()?;
         self.check_links(&file, &coordinates, &roads, &elements)?;
         let points = file.points.iter().map(|p| self.point(p, &scope)).collect::<Result<Vec<_>>>()?;
@@ -287,11 +275,13 @@ impl Builder<'_> {
             feedback: Vec::new(),
             alpha,
             beta,
+            gravity,
             states: Vec::new(),
             inputs: Vec::new(),
             outputs: Vec::new(),
         };
         model.derive_signals();
+        self.static_loads(&mut model, &file, &liftoffs)?;
         self.check_names(&model, &file, &parameters.spans)?;
         let notes = self.check_system(&model, &file)?;
         Ok(Loaded { model, notes })
@@ -376,58 +366,6 @@ impl Builder<'_> {
         };
         let default = self.value(&p.default, &name, bound)?;
         Ok(Parameter { name, unit, default, bound, description: p.description.clone() })
-    }
-
-    /// An `[[elements]]` entry's stiffness and, where it has a damper, damping parameters.
-    fn element_parameters(&self, e: &ElementEntry, parameters: &mut Parameters) -> Result<ElementParameters> {
-        let name = self.name(&e.name, "element")?;
-        let kind = match e.kind.get_ref().as_str() {
-            "suspension" => ElementKind::Suspension,
-            "tire" => ElementKind::Tire,
-            "anti-roll" => ElementKind::AntiRoll,
-            "spring" => ElementKind::Spring,
-            other => {
-                return self.error(e.kind.span(), format!("element kind {other:?} is unknown: use suspension, tire, anti-roll or spring"));
-            }
-        };
-        let label = e.label.clone().unwrap_or_else(|| label_of(&name));
-        let k = self.value(&e.stiffness, &format!("{name}.stiffness"), Bound::NonNegative)?;
-        let stiffness = parameters.add(
-            Parameter {
-                name: format!("{name}.stiffness"),
-                unit: kind.stiffness_unit(),
-                default: k,
-                bound: Bound::NonNegative,
-                description: format!("Stiffness of the {label}"),
-            },
-            e.name.span(),
-        );
-        let damping = match (kind.damped(), &e.damping) {
-            (false, Some(d)) => {
-                return self.error(
-                    d.span(),
-                    format!("an {} element has no damper of its own: remove damping (rayleigh.beta still applies)", e.kind.get_ref()),
-                );
-            }
-            (false, None) => None,
-            (true, d) => {
-                let c = match d {
-                    Some(d) => self.value(d, &format!("{name}.damping"), Bound::NonNegative)?,
-                    None => 0.0,
-                };
-                Some(parameters.add(
-                    Parameter {
-                        name: format!("{name}.damping"),
-                        unit: Unit::NSPerM,
-                        default: c,
-                        bound: Bound::NonNegative,
-                        description: format!("Viscous damping of the {label} (in addition to rayleigh.beta times its stiffness)"),
-                    },
-                    e.name.span(),
-                ))
-            }
-        };
-        Ok(ElementParameters { name, kind, label, stiffness, damping })
     }
 
     /// The `[rayleigh]` table's alpha and beta, added to `parameters`; their indices.
@@ -520,27 +458,97 @@ impl Builder<'_> {
         Ok(roads)
     }
 
-    /// An `[[elements]]` entry with its road link and geometry.
-    fn element(&self, e: &ElementEntry, made: ElementParameters, roads: &[Road], scope: &Scope) -> Result<Element> {
-        let ElementParameters { name, kind, label, stiffness, damping } = made;
-        let road = match &e.road {
-            Some(link) => match roads.iter().position(|r| r.name == *link.get_ref()) {
-                Some(r) => Some(r),
-                None => {
-                    let known = if roads.is_empty() {
-                        "the model has no [[roads]]".to_string()
-                    } else {
-                        format!("roads: {}", list(roads.iter().map(|r| &r.name)))
-                    };
-                    return self.error(link.span(), format!("road {:?} is not defined ({known})", link.get_ref()));
-                }
-            },
-            None if kind == ElementKind::Tire => {
-                return self.error(e.name.span(), format!("tire {name} rests on no road: add road = \"<one of the [[roads]]>\""));
+    /// `gravity` and the static loads of the tires that can lift off, added to `parameters`
+    /// where a tire can: the parameter of each such element's static load, and whether it was
+    /// given (else [`Builder::static_loads`] computes it).
+    fn liftoff_parameters(&self, file: &File, parameters: &mut Parameters) -> Result<(Option<usize>, Liftoffs)> {
+        let lifting = file.elements.iter().map(|e| self.lifts_off(e)).collect::<Result<Vec<bool>>>()?;
+        if !lifting.contains(&true) {
+            if let Some(g) = &file.gravity {
+                return self.error(
+                    g.span(),
+                    "gravity only sets the static loads of tires with liftoff = true, and no tire has it: remove gravity",
+                );
             }
-            None => None,
+            return Ok((None, vec![None; lifting.len()]));
+        }
+        let (g, span) = match &file.gravity {
+            Some(g) => (self.value(g, "gravity", Bound::Positive)?, g.span()),
+            None => (elements::STANDARD_GRAVITY, file.name.span()),
         };
-        Ok(Element { name, label, kind, geometry: self.geometry(&e.geometry, scope)?, road, stiffness, damping })
+        let gravity = parameters.add(
+            Parameter {
+                name: "gravity".into(),
+                unit: Unit::MPerS2,
+                default: g,
+                bound: Bound::Positive,
+                description: "Gravitational acceleration, for the default static loads of the tires that can lift off".into(),
+            },
+            span,
+        );
+        let mut liftoffs = Vec::new();
+        for (e, lifts) in file.elements.iter().zip(lifting) {
+            if !lifts {
+                liftoffs.push(None);
+                continue;
+            }
+            let given = e
+                .static_load
+                .as_ref()
+                .map(|s| self.value(s, &format!("{}.staticLoad", e.name.get_ref()), Bound::NonNegative))
+                .transpose()?;
+            let name = e.name.get_ref();
+            let p = parameters.add(
+                Parameter {
+                    name: format!("{name}.staticLoad"),
+                    unit: Unit::N,
+                    default: given.unwrap_or(f64::NAN),
+                    bound: Bound::NonNegative,
+                    description: format!(
+                        "Static load of the {}: the most its dynamic load can fall before it lifts off",
+                        e.label.clone().unwrap_or_else(|| label_of(name))
+                    ),
+                },
+                e.name.span(),
+            );
+            liftoffs.push(Some((p, given.is_some())));
+        }
+        Ok((Some(gravity), liftoffs))
+    }
+
+    /// The default static load of each lift-off tire whose file gives none: its share of the
+    /// weight from the linear statics, `K q = -W` with `W` the weights along the bounce
+    /// coordinates, the load `-k e` at the static deflection.
+    fn static_loads(&self, model: &mut Model, file: &File, liftoffs: &Liftoffs) -> Result<()> {
+        let Some(gravity) = model.gravity else { return Ok(()) };
+        let parameters = model.defaults();
+        let mechanics = crate::assembly::Mechanics::assemble(model, &parameters);
+        let g = parameters[gravity];
+        let weight = nalgebra::DVector::from_iterator(
+            model.dof(),
+            model.coordinates.iter().zip(&mechanics.mass).map(|(c, m)| if c.motion == Motion::Bounce { -m * g } else { 0.0 }),
+        );
+        let statics = mechanics.stiffness.clone().lu().solve(&weight).filter(|q| q.iter().all(|x| x.is_finite()));
+        let values = crate::assembly::element_values(model, &parameters);
+        for (k, liftoff) in liftoffs.iter().enumerate() {
+            let Some((p, false)) = *liftoff else { continue };
+            let span = file.elements[k].name.span();
+            let Some(q) = &statics else {
+                return self.error(span, "the statics have no solution (a rigid-body mode): give the tire's staticLoad = <N>");
+            };
+            let load = -values[k].stiffness * values[k].geometry.dot(q);
+            if load.is_nan() || load <= 0.0 {
+                return self.error(
+                    span,
+                    format!(
+                        "the statics give tire {} a load of {load} N: a tire that can lift off carries weight; give staticLoad = <N>",
+                        model.elements[k].name
+                    ),
+                );
+            }
+            model.parameters[p].default = load;
+        }
+        Ok(())
     }
 
     /// Every road carries an element and every coordinate is held by one.
@@ -587,7 +595,9 @@ impl Builder<'_> {
         names.extend(model.outputs.iter().map(|o| {
             let span = match o.quantity {
                 Quantity::Displacement(i) | Quantity::Velocity(i) | Quantity::Acceleration(i) => coordinate_span(i),
-                Quantity::Deflection(e) | Quantity::DeflectionRate(e) | Quantity::TireForce(e) => file.elements[e].name.span(),
+                Quantity::Deflection(e) | Quantity::DeflectionRate(e) | Quantity::TireForce(e) | Quantity::Contact(e) => {
+                    file.elements[e].name.span()
+                }
                 Quantity::Point(p, _) => file.points[p].name.span(),
             };
             (o.name.clone(), span)

@@ -1,0 +1,593 @@
+//! Nonlinear models, stepped exactly. Every characteristic is piecewise linear, so the model is
+//! linear (affine) in each region of the state space that fixes every characteristic's segment
+//! and every lift-off tire's contact: there the exact discretization applies. A step is covered
+//! by dyadic pieces `h / 2^l`: a piece is taken whole where a bound proves that no switching
+//! function (the distance to a region's boundary) reaches zero inside it, else it is halved,
+//! down to pieces of `h / 2^52`, at whose end a switching function below zero is a crossing,
+//! located to double precision; the region then changes and the rest of the step goes on in the
+//! new one. No crossing is missed: an excursion that is not found lasts less than the smallest
+//! piece and reaches no deeper than its bound.
+//!
+//! The bound: along an exact trajectory with first-order-hold inputs, `ẍ(t) = e^{A t} ẍ(0)`
+//! (the inputs' second derivative is zero), so a switching function `s = w·x + v·u + s₀` has
+//! `|s''| ≤ ‖D w‖ e^{ν t} ‖D⁻¹ ẍ(0)‖` over a piece, `D` the balancing diagonal of `A` and `ν`
+//! the Frobenius norm of `D⁻¹ A D`; `s` then lies above its chord minus `|s''|max τ(δ-τ)/2`.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::assembly::{ElementValues, StateSpace, element_values};
+use crate::engine::balancing::balance;
+use crate::engine::{Discrete, LANES, panels_for};
+use crate::error::{Error, Result};
+use crate::model::{Curve, InputKind, Model, Quantity};
+
+/// The deepest halving: pieces of `h / 2^52` locate a crossing to the last bit of `h`.
+const DEEPEST: u32 = 52;
+/// A switching function is computed to within this many times `ε Σ |row_i w_i|`.
+const ROUNDOFF: f64 = 64.0 * f64::EPSILON;
+/// More pieces than this in one step: a trajectory that hugs a boundary, refused.
+const MOST_PIECES: usize = 1_000_000;
+/// More crossings than this in one step is a chattering model, refused.
+const MOST_CROSSINGS: usize = 10_000;
+/// Regions kept (each with its discretizations); beyond, the least recently built go.
+const MOST_REGIONS: usize = 256;
+
+/// Which part of a law a switching function moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Part {
+    Stiffness,
+    Damping,
+    Contact,
+}
+
+/// A nonlinear element at the present parameters: its curves, static load and where its
+/// extension and extension rate are, as rows over `w = [x, u, 1]`.
+#[derive(Clone, Debug)]
+struct Law {
+    element: usize,
+    stiffness: Curve,
+    damping: Option<Curve>,
+    /// `rayleigh.beta` times the linearized stiffness: a viscous term inside the element.
+    rayleigh: f64,
+    static_load: Option<f64>,
+    extension: Vec<f64>,
+    rate: Vec<f64>,
+}
+
+/// Per law: the stiffness segment, the damping segment, and 1 in contact (0 lifted off).
+pub type Region = Vec<u16>;
+
+/// A boundary of a region: `s = row · w ≥ 0` inside, and the region across it.
+#[derive(Clone, Debug)]
+struct Switch {
+    row: Vec<f64>,
+    /// `‖D w‖` of the state part of `row`, for the bound of `s''`.
+    weight: f64,
+    law: usize,
+    part: Part,
+    to: u16,
+}
+
+/// What the bound says of a piece.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Verdict {
+    Proved,
+    /// Not proved; halves can tell more.
+    Halve,
+    /// Not proved, and below what halving resolves.
+    Unresolved,
+}
+
+/// A step size's discretization in one region.
+#[derive(Clone, Debug)]
+struct Piece {
+    discrete: Discrete,
+    /// `e^{ν δ}` with a margin for its roundoff.
+    growth: f64,
+    /// `δ² / 2`.
+    half_square: f64,
+}
+
+/// A region's affine system `ẋ = A x + B u + a` over `w = [x, u, 1]` (`a` the last column of
+/// `B̃ = [B | a]`), its outputs `y = [C | D̃] w`, its boundaries and the bound's data.
+#[derive(Clone, Debug)]
+struct System {
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
+    outputs: DMatrix<f64>,
+    switches: Vec<Switch>,
+    /// `D⁻¹ [A², A B̃, B]` over `[x, u, 1, u̇]`: `D⁻¹ ẍ`.
+    jerk: DMatrix<f64>,
+    nu: f64,
+    /// Pieces by step size and level.
+    pieces: Vec<(u64, Vec<Option<Piece>>)>,
+}
+
+/// The nonlinear part of a running model: its laws, present region and the regions' systems.
+#[derive(Clone, Debug)]
+pub struct Piecewise {
+    model: Arc<Model>,
+    parameters: Vec<f64>,
+    laws: Vec<Law>,
+    states: usize,
+    inputs: usize,
+    pub region: Region,
+    systems: HashMap<Region, Arc<System>>,
+    /// Regions by when they were built, for the bound on how many are kept.
+    built: Vec<Region>,
+    /// `w = [x, u, 1]` during a step.
+    w: Vec<f64>,
+    scratch: Vec<[f64; LANES]>,
+}
+
+impl Piecewise {
+    /// The nonlinear part of `model` at `parameters`, or `None` for a linear model.
+    pub fn new(model: &Arc<Model>, parameters: &[f64]) -> Option<Piecewise> {
+        if model.is_linear() {
+            return None;
+        }
+        let (n, m) = (model.states.len(), model.inputs.len());
+        let values = element_values(model, parameters);
+        let beta = parameters[model.beta];
+        let laws: Vec<Law> = model
+            .elements
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| !e.is_linear())
+            .map(|(k, e)| {
+                let (extension, rate) = argument_rows(model, k, &values[k], n, m);
+                Law {
+                    element: k,
+                    stiffness: e.stiffness.curve(parameters),
+                    damping: e.damping.as_ref().map(|d| d.curve(parameters)),
+                    rayleigh: beta * values[k].stiffness,
+                    static_load: e.liftoff.map(|p| parameters[p]),
+                    extension,
+                    rate,
+                }
+            })
+            .collect();
+        let mut piecewise = Piecewise {
+            model: model.clone(),
+            parameters: parameters.to_vec(),
+            region: Vec::new(),
+            laws,
+            states: n,
+            inputs: m,
+            systems: HashMap::new(),
+            built: Vec::new(),
+            w: vec![0.0; n + m + 1],
+            scratch: vec![[0.0; LANES]; panels_for(n)],
+        };
+        piecewise.w[n + m] = 1.0;
+        piecewise.region = piecewise.region_at(&piecewise.w.clone());
+        Some(piecewise)
+    }
+
+    /// Whether `region` is one of this model's (as restored from a saved state).
+    pub fn admits(&self, region: &Region) -> bool {
+        region.len() == 3 * self.laws.len()
+            && self.laws.iter().enumerate().all(|(l, law)| {
+                let [k, c, touching] = [region[3 * l], region[3 * l + 1], region[3 * l + 2]].map(usize::from);
+                k <= law.stiffness.breakpoints.len()
+                    && c <= law.damping.as_ref().map_or(0, |d| d.breakpoints.len())
+                    && touching <= 1
+                    && (touching == 1 || law.static_load.is_some())
+            })
+    }
+
+    /// How many event indicators Model Exchange has: one per breakpoint and per lift-off tire.
+    pub fn event_indicators(&self) -> usize {
+        self.laws
+            .iter()
+            .map(|l| {
+                l.stiffness.breakpoints.len() + l.damping.as_ref().map_or(0, |d| d.breakpoints.len()) + usize::from(l.static_load.is_some())
+            })
+            .sum()
+    }
+
+    /// The event indicators at `z = [x, u]`: each argument minus each of its breakpoints, and
+    /// each lift-off tire's static load minus its force (positive in contact).
+    pub fn indicators(&self, z: &[f64], out: &mut [f64]) {
+        let w = self.widened(z);
+        let mut k = 0;
+        for law in &self.laws {
+            let (e, v) = (dot(&law.extension, &w), dot(&law.rate, &w));
+            for (curve, x) in std::iter::once((&law.stiffness, e)).chain(law.damping.as_ref().map(|d| (d, v))) {
+                for b in &curve.breakpoints {
+                    out[k] = x - b;
+                    k += 1;
+                }
+            }
+            if let Some(load) = law.static_load {
+                out[k] = load - law.force(e, v);
+                k += 1;
+            }
+        }
+    }
+
+    fn widened(&self, z: &[f64]) -> Vec<f64> {
+        let mut w = z[..self.states + self.inputs].to_vec();
+        w.push(1.0);
+        w
+    }
+
+    /// The region that `w` lies in (at a boundary, the one above it: both give the same forces).
+    fn region_at(&self, w: &[f64]) -> Region {
+        let mut region = Vec::with_capacity(3 * self.laws.len());
+        for law in &self.laws {
+            let (e, v) = (dot(&law.extension, w), dot(&law.rate, w));
+            region.push(law.stiffness.segment(e) as u16);
+            region.push(law.damping.as_ref().map_or(0, |d| d.segment(v)) as u16);
+            region.push(law.static_load.is_none_or(|load| law.force(e, v) <= load) as u16);
+        }
+        region
+    }
+
+    /// The system of `region`, built on first use.
+    fn system(&mut self, region: &Region) -> Result<Arc<System>> {
+        if let Some(system) = self.systems.get(region) {
+            return Ok(system.clone());
+        }
+        let system = Arc::new(self.build(region)?);
+        if self.built.len() == MOST_REGIONS {
+            let oldest = self.built.remove(0);
+            self.systems.remove(&oldest);
+        }
+        self.built.push(region.clone());
+        self.systems.insert(region.clone(), system.clone());
+        Ok(system)
+    }
+
+    /// A region's affine system: each law's slopes there and its constant force.
+    fn build(&self, region: &Region) -> Result<System> {
+        let model = &self.model;
+        let (n, m) = (self.states, self.inputs);
+        let dof = model.dof();
+        let mut values = element_values(model, &self.parameters);
+        let mut forces = vec![0.0; model.elements.len()];
+        let mut contact = vec![1.0; model.elements.len()];
+        for (l, law) in self.laws.iter().enumerate() {
+            let (stiffness, damping, touching) = (region[3 * l] as usize, region[3 * l + 1] as usize, region[3 * l + 2] == 1);
+            let v = &mut values[law.element];
+            if touching {
+                let (c, c0) = law.damping.as_ref().map_or((0.0, 0.0), |d| (d.slopes[damping], d.offsets[damping]));
+                v.stiffness = law.stiffness.slopes[stiffness];
+                v.damping = c + law.rayleigh;
+                forces[law.element] = law.stiffness.offsets[stiffness] + c0;
+            } else {
+                (v.stiffness, v.damping) = (0.0, 0.0);
+                forces[law.element] = law.static_load.unwrap_or(0.0);
+                contact[law.element] = 0.0;
+            }
+        }
+        let ss = StateSpace::with_values(model, &self.parameters, &values);
+        if !ss.is_finite() {
+            return Err(Error::SingularSystem(format!("{} in region {region:?}", model.name)));
+        }
+        // The constant forces: each pushes along its geometry as -f g.
+        let mut push = DVector::zeros(dof);
+        for (v, f) in values.iter().zip(&forces) {
+            push.axpy(-f, &v.geometry, 1.0);
+        }
+        let mass: Vec<f64> = model.coordinates.iter().map(|c| self.parameters[c.inertia]).collect();
+        let mut offset = DVector::zeros(n);
+        for i in 0..dof {
+            offset[dof + i] = push[i] / mass[i];
+        }
+        let mut b = DMatrix::zeros(n, m + 1);
+        b.columns_mut(0, m).copy_from(&ss.b);
+        b.set_column(m, &offset);
+        let mut outputs = DMatrix::zeros(model.outputs.len(), n + m + 1);
+        outputs.columns_mut(0, n).copy_from(&ss.c);
+        outputs.columns_mut(n, m).copy_from(&ss.d);
+        for (row, output) in model.outputs.iter().enumerate() {
+            outputs[(row, n + m)] = match output.quantity {
+                Quantity::Acceleration(i) => offset[dof + i],
+                Quantity::TireForce(e) => -forces[e],
+                Quantity::Contact(e) => contact[e],
+                Quantity::Point(p, 2) => {
+                    let g = crate::assembly::geometry_vector(model, &model.points[p].geometry, &self.parameters);
+                    g.dot(&offset.rows(dof, dof))
+                }
+                _ => 0.0,
+            };
+        }
+        let (balanced, scale) = balance(&ss.a);
+        let nu = balanced.norm();
+        let switches = self.switches(region, &scale);
+        let a2 = &ss.a * &ss.a;
+        let ab = &ss.a * &b;
+        let mut jerk = DMatrix::zeros(n, n + 2 * m + 1);
+        jerk.columns_mut(0, n).copy_from(&a2);
+        jerk.columns_mut(n, m + 1).copy_from(&ab);
+        jerk.columns_mut(n + m + 1, m).copy_from(&ss.b);
+        for (i, s) in scale.iter().enumerate() {
+            jerk.row_mut(i).scale_mut(1.0 / s);
+        }
+        Ok(System { a: ss.a, b, outputs, switches, jerk, nu, pieces: Vec::new() })
+    }
+
+    /// The boundaries of `region`: each segment's two ends and the contact's change.
+    fn switches(&self, region: &Region, scale: &[f64]) -> Vec<Switch> {
+        let mut switches = Vec::new();
+        let weight = |row: &[f64]| row[..self.states].iter().zip(scale).map(|(w, d)| (w * d).powi(2)).sum::<f64>().sqrt();
+        let mut add = |row: Vec<f64>, law: usize, part: Part, to: u16| {
+            switches.push(Switch { weight: weight(&row), row, law, part, to });
+        };
+        for (l, law) in self.laws.iter().enumerate() {
+            let segments = [region[3 * l] as usize, region[3 * l + 1] as usize];
+            let curves = [Some(&law.stiffness), law.damping.as_ref()];
+            for ((part, argument), (curve, &i)) in
+                [(Part::Stiffness, &law.extension), (Part::Damping, &law.rate)].into_iter().zip(curves.into_iter().zip(&segments))
+            {
+                let Some(curve) = curve else { continue };
+                if i > 0 {
+                    add(shifted(argument, 1.0, -curve.breakpoints[i - 1]), l, part, (i - 1) as u16);
+                }
+                if i < curve.breakpoints.len() {
+                    add(shifted(argument, -1.0, curve.breakpoints[i]), l, part, (i + 1) as u16);
+                }
+            }
+            if let Some(load) = law.static_load {
+                // s = ±(load - f_k(e) - f_c(ė)) with the segments' lines.
+                let (k, k0) = (law.stiffness.slopes[segments[0]], law.stiffness.offsets[segments[0]]);
+                let (c, c0) = law.damping.as_ref().map_or((0.0, 0.0), |d| (d.slopes[segments[1]], d.offsets[segments[1]]));
+                let mut row: Vec<f64> = law.extension.iter().zip(&law.rate).map(|(e, v)| -(k * e + (c + law.rayleigh) * v)).collect();
+                let last = row.len() - 1;
+                row[last] += load - k0 - c0;
+                let touching = region[3 * l + 2] == 1;
+                if !touching {
+                    row.iter_mut().for_each(|x| *x = -*x);
+                }
+                add(row, l, Part::Contact, u16::from(!touching));
+            }
+        }
+        switches
+    }
+
+    /// Advances `z = [x, u]` by `h` with the inputs' slopes `du`, exactly across every crossing;
+    /// afterwards the inputs stand at their values at the new time. On error `z` is unchanged.
+    pub fn step(&mut self, z: &mut [f64], du: &[f64], h: f64) -> Result<()> {
+        let (n, m) = (self.states, self.inputs);
+        let start: Vec<f64> = z[..n + m].to_vec();
+        self.w[..n + m].copy_from_slice(&start);
+        let saved_region = self.region.clone();
+        let mut system = self.system(&self.region.clone())?;
+        if system.switches.iter().any(|s| dot(&s.row, &self.w) < 0.0) {
+            self.region = self.region_at(&self.w.clone());
+            system = self.system(&self.region.clone())?;
+        }
+        let result = self.cover(&mut system, du, h);
+        if let Err(e) = result {
+            self.region = saved_region;
+            return Err(e);
+        }
+        z[..n].copy_from_slice(&self.w[..n]);
+        for i in 0..m {
+            z[n + i] = start[n + i] + du[i] * h;
+        }
+        Ok(())
+    }
+
+    /// Covers the step by dyadic pieces (see the module's documentation).
+    fn cover(&mut self, system: &mut Arc<System>, du: &[f64], h: f64) -> Result<()> {
+        let (n, m) = (self.states, self.inputs);
+        let mut pending = vec![0u32];
+        let mut crossings = 0;
+        let mut next = vec![0.0; n + m + 1];
+        let mut pieces = 0;
+        while let Some(level) = pending.pop() {
+            pieces += 1;
+            if pieces > MOST_PIECES {
+                return Err(Error::Step(format!(
+                    "a step of {h} s needs more than {MOST_PIECES} pieces: the trajectory runs along a breakpoint"
+                )));
+            }
+            let piece = self.piece(system, h, level)?;
+            next.copy_from_slice(&self.w);
+            let mut slopes = du.to_vec();
+            slopes.push(0.0);
+            if !piece.discrete.advance(&mut next, Some(&slopes), &mut self.scratch, None) {
+                return Err(Error::Step(format!("the state after a step of {h} s is not finite")));
+            }
+            let delta = piece_size(h, level);
+            for i in 0..m {
+                next[n + i] = self.w[n + i] + du[i] * delta;
+            }
+            let verdict = self.verdict(system, &piece, du, &next);
+            if verdict == Verdict::Halve && level < DEEPEST {
+                pending.push(level + 1);
+                pending.push(level + 1);
+                continue;
+            }
+            if verdict != Verdict::Proved {
+                // As small a piece as tells anything: a switching function below zero at its
+                // end has crossed.
+                let crossed: Vec<(usize, Part, u16)> =
+                    system.switches.iter().filter(|s| dot(&s.row, &next) < 0.0).map(|s| (s.law, s.part, s.to)).collect();
+                if !crossed.is_empty() {
+                    crossings += 1;
+                    if crossings > MOST_CROSSINGS {
+                        return Err(Error::Step(format!(
+                            "more than {MOST_CROSSINGS} crossings of a breakpoint in one step of {h} s: the model chatters"
+                        )));
+                    }
+                    for (law, part, to) in crossed {
+                        let slot = 3 * law
+                            + match part {
+                                Part::Stiffness => 0,
+                                Part::Damping => 1,
+                                Part::Contact => 2,
+                            };
+                        self.region[slot] = to;
+                    }
+                    self.w.copy_from_slice(&next);
+                    *system = self.system(&self.region.clone())?;
+                    continue;
+                }
+            }
+            self.w.copy_from_slice(&next);
+        }
+        Ok(())
+    }
+
+    /// Whether no switching function of `system` reaches zero over the piece from `self.w` to
+    /// `next` (`Proved`), or else whether halving the piece can tell more: not where the piece
+    /// changes every failing switching function by no more than its roundoff (the state barely
+    /// moves over so short a time).
+    fn verdict(&self, system: &System, piece: &Piece, du: &[f64], next: &[f64]) -> Verdict {
+        if system.switches.is_empty() {
+            return Verdict::Proved;
+        }
+        let mut state: Vec<f64> = self.w.clone();
+        state.extend_from_slice(du);
+        let jerk = (&system.jerk * DVector::from_vec(state)).norm();
+        let mut verdict = Verdict::Proved;
+        for s in &system.switches {
+            // Below the roundoff of s, its sign is noise: the regions on both sides give the
+            // same forces there (the characteristics are continuous).
+            let noise = ROUNDOFF * (magnitude(&s.row, &self.w) + magnitude(&s.row, next));
+            let (start, end) = (dot(&s.row, &self.w), dot(&s.row, next));
+            let (s0, s1) = (start.max(0.0) + noise, end + noise);
+            let k = s.weight * piece.growth * jerk * piece.half_square;
+            // The chord minus k p (1 - p) over p in [0, 1]: its least value (with k = 0, s is
+            // its chord).
+            let p = (s0 - s1 + k) / (2.0 * k);
+            let proved = s1 >= 0.0
+                && (k == 0.0 || s0.min(s1) > 0.25 * k || p <= 0.0 || p >= 1.0 || s0 * (1.0 - p) + s1 * p - k * p * (1.0 - p) > 0.0);
+            if !proved {
+                if (end - start).abs() > noise {
+                    return Verdict::Halve;
+                }
+                verdict = Verdict::Unresolved;
+            }
+        }
+        verdict
+    }
+
+    /// The discretization of piece `level` of step `h` in `system`, made on first use.
+    fn piece(&mut self, system: &mut Arc<System>, h: f64, level: u32) -> Result<Piece> {
+        let key = h.to_bits();
+        let levels = match system.pieces.iter().position(|(k, _)| *k == key) {
+            Some(i) => &system.pieces[i].1,
+            None => &Vec::new(),
+        };
+        if let Some(Some(piece)) = levels.get(level as usize) {
+            return Ok(piece.clone());
+        }
+        let delta = piece_size(h, level);
+        let discrete = Discrete::try_new(&system.a, &system.b, delta, 0)?;
+        let piece = Piece { discrete, growth: (system.nu * delta).exp() * (1.0 + 1e-9), half_square: 0.5 * delta * delta };
+        let owned = Arc::make_mut(system);
+        let i = match owned.pieces.iter().position(|(k, _)| *k == key) {
+            Some(i) => i,
+            None => {
+                owned.pieces.truncate(7);
+                owned.pieces.insert(0, (key, Vec::new()));
+                0
+            }
+        };
+        let levels = &mut owned.pieces[i].1;
+        if levels.len() <= level as usize {
+            levels.resize(level as usize + 1, None);
+        }
+        levels[level as usize] = Some(piece.clone());
+        self.systems.insert(self.region.clone(), system.clone());
+        Ok(piece)
+    }
+
+    /// `y = C x + D u` and the constant terms, in the present region, at `z = [x, u]`.
+    pub fn outputs(&mut self, z: &[f64]) -> Result<Vec<f64>> {
+        let w = self.widened(z);
+        let system = self.system(&self.region.clone())?;
+        Ok((&system.outputs * DVector::from_vec(w)).iter().copied().collect())
+    }
+
+    /// `ẋ` at `z = [x, u]`, in the region `z` lies in (the right-hand side is continuous).
+    pub fn derivatives(&mut self, z: &[f64]) -> Result<Vec<f64>> {
+        let w = self.widened(z);
+        let region = self.region_at(&w);
+        let system = self.system(&region)?;
+        let (n, m) = (self.states, self.inputs);
+        Ok((&system.a * DVector::from_column_slice(&w[..n]) + &system.b * DVector::from_column_slice(&w[n..n + m + 1]))
+            .iter()
+            .copied()
+            .collect())
+    }
+
+    /// Re-derives the region from `z = [x, u]` where `z` is not in it (after the state or the
+    /// inputs were set).
+    pub fn locate(&mut self, z: &[f64]) -> Result<()> {
+        let w = self.widened(z);
+        if self.system(&self.region.clone())?.switches.iter().any(|s| dot(&s.row, &w) < 0.0) {
+            self.region = self.region_at(&w);
+        }
+        Ok(())
+    }
+
+    /// The `order`-th time derivative of output `i` at `z = [x, u]` with the inputs moving at
+    /// `du`, in the present region: as the linear one, with the constant force in `ẋ`.
+    pub fn output_derivative(&mut self, z: &[f64], du: &[f64], i: usize, order: u32) -> Result<f64> {
+        let (n, m) = (self.states, self.inputs);
+        let w = self.widened(z);
+        let system = self.system(&self.region.clone())?;
+        let mut derivative = &system.a * DVector::from_column_slice(&w[..n]) + &system.b * DVector::from_column_slice(&w[n..]);
+        let input_slopes = DVector::from_column_slice(du);
+        for k in 2..=order {
+            derivative = &system.a * derivative + if k == 2 { system.b.columns(0, m) * &input_slopes } else { DVector::zeros(n) };
+        }
+        let row = system.outputs.row(i);
+        let direct = if order == 1 { row.columns(n, m).dot(&input_slopes.transpose()) } else { 0.0 };
+        Ok(row.columns(0, n).dot(&derivative.transpose()) + direct)
+    }
+}
+
+impl Law {
+    /// `f_k(e) + f_c(ė)` with the element's Rayleigh term.
+    fn force(&self, e: f64, v: f64) -> f64 {
+        self.stiffness.value(e) + self.damping.as_ref().map_or(0.0, |d| d.value(v)) + self.rayleigh * v
+    }
+}
+
+/// The rows of element `k`'s extension `g·q - z_road` and rate `g·q̇ - v_road` over
+/// `w = [x, u, 1]`.
+fn argument_rows(model: &Model, k: usize, values: &ElementValues, n: usize, m: usize) -> (Vec<f64>, Vec<f64>) {
+    let dof = model.dof();
+    let mut extension = vec![0.0; n + m + 1];
+    let mut rate = vec![0.0; n + m + 1];
+    for i in 0..dof {
+        extension[i] = values.geometry[i];
+        rate[dof + i] = values.geometry[i];
+    }
+    if let Some(r) = model.elements[k].road {
+        extension[n + model.input(InputKind::RoadElevation(r))] = -1.0;
+        rate[n + model.input(InputKind::RoadVelocity(r))] = -1.0;
+    }
+    (extension, rate)
+}
+
+/// `h / 2^level`, exactly.
+fn piece_size(h: f64, level: u32) -> f64 {
+    h / 2f64.powi(level as i32)
+}
+
+/// `sign · argument + constant` as a row over `w` (the constant in the last entry).
+fn shifted(argument: &[f64], sign: f64, constant: f64) -> Vec<f64> {
+    let mut row: Vec<f64> = argument.iter().map(|x| sign * x).collect();
+    let last = row.len() - 1;
+    row[last] += constant;
+    row
+}
+
+/// `Σ |a_i b_i|`.
+fn magnitude(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| (a * b).abs()).sum()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
+}
