@@ -32,3 +32,24 @@ fn walk(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
     }
     found
 }
+
+/// A model file with a nonlinear element is refused by name before anything is built: the
+/// FMU layers serve linear models only, and a linearized FMU would be a silent wrong number.
+#[test]
+fn packaging_a_nonlinear_model_is_refused_by_name() {
+    let here = std::env::temp_dir().join(format!("ridefmu-nonlinear-{}", std::process::id()));
+    std::fs::create_dir_all(&here).unwrap();
+    let text = include_str!("../crates/core/src/models/QuarterCar2DOF.toml")
+        .replace("stiffness = 10000", "stiffness = 10000\ndamping = { rebound = 3000, compression = 1000 }");
+    std::fs::write(here.join("car.toml"), text).unwrap();
+    let output = Command::new(env!("CARGO_BIN_EXE_ridefmu"))
+        .args(["package", "--model", "car.toml", "--out", "out"])
+        .current_dir(&here)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!output.status.success());
+    assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("linear models only"), "{stderr}");
+    assert!(!here.join("out").exists());
+    std::fs::remove_dir_all(&here).unwrap();
+}
