@@ -4,18 +4,9 @@
 use ridefmu_core::error::Error;
 use ridefmu_core::models::parse;
 
-const HEAD: &str = r#"
-name = "Q"
-[[coordinates]]
-body = "body"
-motion = "bounce"
-inertia = { name = "body.mass", default = 300 }
-[[coordinates]]
-body = "wheel"
-motion = "bounce"
-inertia = { name = "wheel.mass", default = 40 }
-[[roads]]
-name = "road"
+mod common;
+
+const TIRE: &str = r#"
 [[elements]]
 name = "tire"
 kind = "tire"
@@ -25,7 +16,7 @@ stiffness = 160000
 "#;
 
 fn with(elements: &str) -> String {
-    format!("{HEAD}{elements}")
+    format!("{}{TIRE}{elements}", common::quarter_car("Q"))
 }
 
 fn suspension(stiffness: &str, damping: &str) -> String {

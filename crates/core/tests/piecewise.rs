@@ -7,18 +7,10 @@ use std::sync::Arc;
 use ridefmu_core::models::parse;
 use ridefmu_core::simulator::Simulator;
 
-const QUARTER_CAR: &str = r#"
-name = "QuarterCarNonlinear"
-[[coordinates]]
-body = "body"
-motion = "bounce"
-inertia = { name = "body.mass", default = 300 }
-[[coordinates]]
-body = "wheel"
-motion = "bounce"
-inertia = { name = "wheel.mass", default = 40 }
-[[roads]]
-name = "road"
+mod common;
+
+/// The elements of the quarter car: an asymmetric damper, a bump stop and a tire that can lift off.
+const ELEMENTS: &str = r#"
 [[elements]]
 name = "suspension"
 kind = "suspension"
@@ -53,7 +45,8 @@ fn bump(t: f64) -> (f64, f64) {
 }
 
 fn simulator() -> Simulator {
-    let model = parse("QuarterCarNonlinear.toml", QUARTER_CAR).expect("a valid model file");
+    let text = common::quarter_car("QuarterCarNonlinear") + ELEMENTS;
+    let model = parse("QuarterCarNonlinear.toml", &text).expect("a valid model file");
     Simulator::new(Arc::new(model))
 }
 
