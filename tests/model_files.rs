@@ -81,7 +81,7 @@ fn every_mistake_is_refused_where_it_is_with_what_to_change() {
             "\"axle.z\" is not a coordinate of this model (coordinates: body.z, wheel.z)",
         ),
         (edit("motion = \"bounce\"", "motion = \"yaw\""), ("\"yaw\"", 0), "use bounce, pitch or roll"),
-        (edit("kind = \"tire\"", "kind = \"wheel\""), ("\"wheel\"\ngeometry", 0), "use suspension, tire, anti-roll or spring"),
+        (edit("kind = \"tire\"", "kind = \"wheel\""), ("\"wheel\"\ngeometry", 0), "use suspension, tire, anti-roll, spring or bumpstop"),
         (edit("name = \"road\"", "name = \"start.road\""), ("\"start.road\"", 0), "the FMU's own"),
         (edit("name = \"QuarterCar2DOF\"", "name = \"2DOF car\""), ("\"2DOF car\"", 0), "must be an identifier"),
         (edit("\"wheel.z\" = -1 }", "\"wheel.z\" = \"1 / (body.mass - body.mass)\" }"), ("name = \"QuarterCar2DOF\"", 7), "not finite"),
