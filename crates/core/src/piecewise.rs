@@ -379,6 +379,8 @@ impl Piecewise {
         let mut pending = vec![0u32];
         let mut crossings = 0;
         let mut next = vec![0.0; n + m + 1];
+        // The affine term's column has no slope.
+        let slopes: Vec<f64> = du.iter().copied().chain([0.0]).collect();
         let mut pieces = 0;
         while let Some(level) = pending.pop() {
             pieces += 1;
@@ -389,8 +391,6 @@ impl Piecewise {
             }
             let piece = self.piece(system, h, level)?;
             next.copy_from_slice(&self.w);
-            let mut slopes = du.to_vec();
-            slopes.push(0.0);
             if !piece.discrete.advance(&mut next, Some(&slopes), &mut self.scratch, None) {
                 return Err(Error::Step(format!("the state after a step of {h} s is not finite")));
             }
