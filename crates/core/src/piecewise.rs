@@ -13,7 +13,7 @@
 //! `|s''| ≤ ‖D w‖ e^{ν t} ‖D⁻¹ ẍ(0)‖` over a piece, `D` the balancing diagonal of `A` and `ν`
 //! the Frobenius norm of `D⁻¹ A D`; `s` then lies above its chord minus `|s''|max τ(δ-τ)/2`.
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector};
@@ -115,7 +115,7 @@ pub struct Piecewise {
     states: usize,
     inputs: usize,
     pub region: Region,
-    systems: HashMap<Region, Arc<System>>,
+    systems: BTreeMap<Region, Arc<System>>,
     /// Regions by when they were built, for the bound on how many are kept.
     built: Vec<Region>,
     /// `w = [x, u, 1]` during a step.
@@ -157,7 +157,7 @@ impl Piecewise {
             laws,
             states: n,
             inputs: m,
-            systems: HashMap::new(),
+            systems: BTreeMap::new(),
             built: Vec::new(),
             w: vec![0.0; n + m + 1],
             scratch: vec![[0.0; LANES]; panels_for(n)],
