@@ -51,7 +51,8 @@ fi
 
 if [ ! -x target/tools/bin/fmi-sim ]; then
     echo "== installing fmi-sim (an independent Rust FMI importer) into target/tools"
-    cargo install --quiet --locked --root target/tools fmi-sim --version 0.7.0
+    # Unoptimized: 110 s to build instead of 710 s on 2 cores, for runs of a few seconds.
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=0 cargo install --quiet --locked --root target/tools fmi-sim --version 0.7.0
 fi
 
 echo "== clippy on every target (tests, benches, examples)"
@@ -65,4 +66,4 @@ cargo test --release --workspace --exclude ridefmu-core
 
 echo "== Python tests"
 RIDEFMU_FMU_DIR="$PWD/fmu" RIDEFMU_FMI_SIM="$PWD/target/tools/bin/fmi-sim" \
-    .venv/bin/python -m pytest -q tests/python
+    .venv/bin/python -m pytest -q -n auto tests/python

@@ -2,6 +2,7 @@
 --release`) and the example model files (examples/models/, packaged here once per change)."""
 
 import contextlib
+import fcntl
 import functools
 import os
 import pathlib
@@ -22,16 +23,20 @@ EXAMPLE_DIR = ROOT / "target" / "example-fmus"
 
 def _package_examples():
     """Packages every example model file with the real `ridefmu package --model`, unless the
-    FMUs there are newer than their files and the executable."""
+    FMUs there are newer than their files and the executable. Under a lock: pytest-xdist's
+    workers each import this module, and one must not read an FMU the other is writing."""
     files = sorted(EXAMPLES.glob("*.toml"))
     fmus = [EXAMPLE_DIR / f"{f.stem}.fmu" for f in files]
     newest = max([BINARY.stat().st_mtime] + [f.stat().st_mtime for f in files])
-    if all(p.is_file() and p.stat().st_mtime >= newest for p in fmus):
-        return
-    arguments = [str(BINARY), "package", "--out", str(EXAMPLE_DIR)]
-    for f in files:
-        arguments += ["--model", str(f)]
-    subprocess.run(arguments, check=True, capture_output=True)
+    EXAMPLE_DIR.mkdir(parents=True, exist_ok=True)
+    with open(EXAMPLE_DIR / ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if all(p.is_file() and p.stat().st_mtime >= newest for p in fmus):
+            return
+        arguments = [str(BINARY), "package", "--out", str(EXAMPLE_DIR)]
+        for f in files:
+            arguments += ["--model", str(f)]
+        subprocess.run(arguments, check=True, capture_output=True)
 
 
 _package_examples()
