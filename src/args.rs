@@ -38,6 +38,15 @@ fn from_file(path: &Path) -> Result<Chosen> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
     let definition = Definition::from_resource(&path.display().to_string(), &text)?;
     let model = definition.model().expect("model files are cars").clone();
+    // The analyses would give the linearization's numbers without saying so, and simulate's
+    // statistics (lift-off) assume a linear tire: refused until they speak of it.
+    if let Some(e) = model.elements.iter().find(|e| !e.is_linear()) {
+        return Err(Error::Invalid(format!(
+            "{}: element {} is nonlinear (a characteristic table, an asymmetric damper, a bump stop or lift-off): `ridefmu package` packages it as an FMU; the analyses and simulate serve linear models only in this version",
+            path.display(),
+            e.name
+        )));
+    }
     Ok(Chosen { model, definition, file: Some(path.to_path_buf()) })
 }
 

@@ -33,23 +33,29 @@ fn walk(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
     found
 }
 
-/// A model file with a nonlinear element is refused by name before anything is built: the
-/// FMU layers serve linear models only, and a linearized FMU would be a silent wrong number.
+/// A model file with a nonlinear element packages into an FMU with its event indicators, and
+/// the analyses, which would give the linearization's numbers without saying so, refuse it by
+/// name.
 #[test]
-fn packaging_a_nonlinear_model_is_refused_by_name() {
+fn a_nonlinear_model_packages_and_the_analyses_refuse_it_by_name() {
     let here = std::env::temp_dir().join(format!("ridefmu-nonlinear-{}", std::process::id()));
     std::fs::create_dir_all(&here).unwrap();
     let text = include_str!("../crates/core/src/models/QuarterCar2DOF.toml")
         .replace("stiffness = 10000", "stiffness = 10000\ndamping = { rebound = 3000, compression = 1000 }");
     std::fs::write(here.join("car.toml"), text).unwrap();
-    let output = Command::new(env!("CARGO_BIN_EXE_ridefmu"))
-        .args(["package", "--model", "car.toml", "--out", "out"])
-        .current_dir(&here)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(!output.status.success());
-    assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("linear models only"), "{stderr}");
-    assert!(!here.join("out").exists());
+    let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_ridefmu")).args(args).current_dir(&here).output().unwrap();
+    let packaged = run(&["package", "--model", "car.toml", "--out", "out"]);
+    assert!(packaged.status.success(), "{}", String::from_utf8_lossy(&packaged.stderr));
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(here.join("out/QuarterCar2DOF.fmu")).unwrap()).unwrap();
+    let description = std::io::read_to_string(archive.by_name("modelDescription.xml").unwrap()).unwrap();
+    // The damper's one kink, at zero extension rate.
+    assert!(description.contains(r#"numberOfEventIndicators="1""#), "{description}");
+    assert!(description.contains(r#"name="suspension.damping.kink[1]""#), "{description}");
+    for analysis in [&["modes", "car.toml"][..], &["ride", "car.toml", "--road-class", "C", "--speed", "80km/h"]] {
+        let output = run(analysis);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{analysis:?}");
+        assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("linear models only"), "{stderr}");
+    }
     std::fs::remove_dir_all(&here).unwrap();
 }

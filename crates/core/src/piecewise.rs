@@ -23,6 +23,8 @@ use crate::engine::balancing::balance;
 use crate::engine::{Discrete, LANES, panels_for};
 use crate::error::{Error, Result};
 use crate::model::{Curve, InputKind, Model, Quantity};
+use crate::si::Unit;
+use crate::simulator::{Known, Unknown};
 
 /// The deepest halving: pieces of `h / 2^52` locate a crossing to the last bit of `h`.
 const DEEPEST: u32 = 52;
@@ -187,6 +189,36 @@ impl Piecewise {
                 l.stiffness.breakpoints.len() + l.damping.as_ref().map_or(0, |d| d.breakpoints.len()) + usize::from(l.static_load.is_some())
             })
             .sum()
+    }
+
+    /// Each event indicator's name, description and unit, in the order of
+    /// [`Piecewise::indicators`].
+    pub fn indicator_names(&self) -> Vec<(String, String, Unit)> {
+        let mut names = Vec::new();
+        for law in &self.laws {
+            let element = &self.model.elements[law.element].name;
+            let parts = [
+                ("stiffness", "extension", "m", Unit::M, Some(&law.stiffness)),
+                ("damping", "extension rate", "m/s", Unit::MPerS, law.damping.as_ref()),
+            ];
+            for (part, argument, symbol, unit, curve) in parts {
+                for (k, b) in curve.into_iter().flat_map(|c| &c.breakpoints).enumerate() {
+                    names.push((
+                        format!("{element}.{part}.kink[{}]", k + 1),
+                        format!("{element}'s {argument} minus its {part} breakpoint {} ({b} {symbol} at the start values)", k + 1),
+                        unit,
+                    ));
+                }
+            }
+            if law.static_load.is_some() {
+                names.push((
+                    format!("{element}.contactMargin"),
+                    format!("{element}'s static load minus its force: positive in contact"),
+                    Unit::N,
+                ));
+            }
+        }
+        names
     }
 
     /// The event indicators at `z = [x, u]`: each argument minus each of its breakpoints, and
@@ -517,6 +549,20 @@ impl Piecewise {
             .iter()
             .copied()
             .collect())
+    }
+
+    /// `∂unknown/∂known` at `z = [x, u]`, in the region `z` lies in (at a boundary, the one
+    /// above it, as [`Piecewise::derivatives`]).
+    pub fn partial(&mut self, z: &[f64], unknown: Unknown, known: Known) -> Result<f64> {
+        let region = self.region_at(&self.widened(z));
+        let system = self.system(&region)?;
+        let n = self.states;
+        Ok(match (unknown, known) {
+            (Unknown::Output(o), Known::State(j)) => system.outputs[(o, j)],
+            (Unknown::Output(o), Known::Input(i)) => system.outputs[(o, n + i)],
+            (Unknown::Derivative(r), Known::State(j)) => system.a[(r, j)],
+            (Unknown::Derivative(r), Known::Input(i)) => system.b[(r, i)],
+        })
     }
 
     /// Re-derives the region from `z = [x, u]` where `z` is not in it (after the state or the

@@ -81,6 +81,20 @@ impl Derived {
     }
 }
 
+/// A known of a partial derivative.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Known {
+    State(usize),
+    Input(usize),
+}
+
+/// An unknown of a partial derivative.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unknown {
+    Output(usize),
+    Derivative(usize),
+}
+
 /// Everything that makes up a run, as saved and restored by FMU states.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
@@ -319,6 +333,27 @@ impl Simulator {
             Some(p) => p.derivatives(&self.cells[..self.layout.len()]).map_or(f64::NAN, |dx| dx[j]),
             None => self.derived.rates.row(j, &self.cells[..self.layout.len()]),
         }
+    }
+
+    /// `∂unknown/∂known` now: an entry of the state space, or for a nonlinear model of the
+    /// region the state and inputs lie in.
+    pub fn partial(&mut self, unknown: Unknown, known: Known) -> f64 {
+        if let Some(p) = &mut self.piecewise {
+            // A region's system is built before any step in it: only a singular one fails.
+            return p.partial(&self.cells[..self.layout.len()], unknown, known).unwrap_or(f64::NAN);
+        }
+        let ss = self.state_space();
+        match (unknown, known) {
+            (Unknown::Output(o), Known::State(j)) => ss.c[(o, j)],
+            (Unknown::Output(o), Known::Input(i)) => ss.d[(o, i)],
+            (Unknown::Derivative(r), Known::State(j)) => ss.a[(r, j)],
+            (Unknown::Derivative(r), Known::Input(i)) => ss.b[(r, i)],
+        }
+    }
+
+    /// Each event indicator's name, description and unit (none for a linear model).
+    pub fn indicator_names(&self) -> Vec<(String, String, crate::si::Unit)> {
+        self.piecewise.as_ref().map_or_else(Vec::new, |p| p.indicator_names())
     }
 
     /// The `order`-th time derivative of output `i` now, with the inputs moving at their set

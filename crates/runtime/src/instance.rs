@@ -405,7 +405,7 @@ impl<P: Policy> Instance<P> {
         self.access.nominals(nominals)
     }
 
-    pub fn get_event_indicators(&self, n: usize) -> Result<()> {
-        self.access.event_indicators(n)
+    pub fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<()> {
+        self.access.event_indicators(out)
     }
 }

@@ -88,6 +88,15 @@ impl Characteristic {
         }
     }
 
+    /// The parameters that are forces of a table: only values in order are physical.
+    pub fn table_forces(&self) -> Vec<usize> {
+        match self {
+            Characteristic::Table { forces, .. } => forces.iter().flatten().copied().collect(),
+            Characteristic::Stop { contact, .. } => contact.table_forces(),
+            Characteristic::Linear(_) | Characteristic::Asymmetric { .. } => Vec::new(),
+        }
+    }
+
     /// The names of the parameters it reads, joined (of a linear one, its parameter's name).
     pub fn names(&self, parameters: &[super::Parameter]) -> String {
         self.parameters().iter().map(|&p| parameters[p].name.as_str()).collect::<Vec<_>>().join(", ")

@@ -310,6 +310,12 @@ impl Model {
         self.elements.iter().all(Element::is_linear)
     }
 
+    /// Whether parameter `i` is a force of a characteristic table (see
+    /// [`Characteristic::table_forces`]).
+    pub fn is_table_force(&self, i: usize) -> bool {
+        self.elements.iter().flat_map(|e| std::iter::once(&e.stiffness).chain(&e.damping)).any(|c| c.table_forces().contains(&i))
+    }
+
     /// Checks that every characteristic at `parameters` is one its element can have (see
     /// [`Characteristic::check`]).
     pub fn check_characteristics(&self, parameters: &[f64]) -> crate::error::Result<()> {

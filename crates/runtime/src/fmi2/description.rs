@@ -22,6 +22,7 @@ pub fn model_description(definition: &Definition) -> String {
 fn write(w: &mut XmlWriter, definition: &Definition) -> std::io::Result<()> {
     let table = &definition.table;
     let generation_tool = format!("ridefmu {}", env!("CARGO_PKG_VERSION"));
+    let event_indicators = table.event_indicators().to_string();
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
@@ -30,7 +31,7 @@ fn write(w: &mut XmlWriter, definition: &Definition) -> std::io::Result<()> {
             ("description", table.description.as_str()),
             ("generationTool", generation_tool.as_str()),
             ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
+            ("numberOfEventIndicators", event_indicators.as_str()),
         ])
         .write_inner_content(|w| {
             let c = &CAPABILITIES;

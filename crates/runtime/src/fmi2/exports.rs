@@ -583,7 +583,7 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicator
         "fmi2GetEventIndicators",
         MODEL_GETTABLE,
         move || format!("ni={ni}"),
-        |i| i.get_event_indicators(Out(eventIndicators).slice(ni, "eventIndicators")?.len()),
+        |i| i.get_event_indicators(Out(eventIndicators).slice(ni, "eventIndicators")?),
     )
 }
 

@@ -227,6 +227,12 @@ fn write_structure(w: &mut XmlWriter, definition: &Definition) -> std::io::Resul
                 .with_attributes([("valueReference", vr.as_str()), ("dependencies", list.as_str())])
                 .write_empty()?;
         }
+        // In the order of fmi3GetEventIndicators; no dependencies attribute: any may depend on
+        // every state and input.
+        for k in 0..table.event_indicators() {
+            let vr = table.with_role(Role::EventIndicator(k)).expect("every event indicator is a variable").to_string();
+            w.create_element("EventIndicator").with_attribute(("valueReference", vr.as_str())).write_empty()?;
+        }
         Ok(())
     })?;
     Ok(())

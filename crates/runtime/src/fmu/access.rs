@@ -313,8 +313,13 @@ impl Access {
         Ok(())
     }
 
-    pub fn event_indicators(&self, n: usize) -> Result<()> {
-        if n == 0 { Ok(()) } else { Err(format!("ni = {n}, but the model has no event indicators").into()) }
+    pub fn event_indicators(&mut self, out: &mut [f64]) -> Result<()> {
+        let count = self.table().event_indicators();
+        if out.len() != count {
+            return Err(format!("{} event indicators asked for, but the model has {count}", out.len()).into());
+        }
+        self.unit.event_indicators(out);
+        Ok(())
     }
 
     pub fn set_time(&mut self, time: f64) -> Result<()> {

@@ -25,13 +25,15 @@ fn real(name: impl Into<String>, description: impl Into<String>, usage: Usage, u
 }
 
 /// The variable table of a model: parameters, start values, inputs, outputs, modal results
-/// and, last so that the Co-Simulation value references stay put, `der(...)` of every state.
-pub fn table(model: &Model, resource: String) -> Table {
+/// and, last so that the Co-Simulation value references stay put, `der(...)` of every state
+/// and a nonlinear model's event indicators.
+pub fn table(model: &Arc<Model>, resource: String) -> Table {
     let mut vars = parameters(model);
     vars.extend(signals(model));
     vars.extend(modal_results(model));
     let derivatives = derivatives(model, &vars);
     vars.extend(derivatives);
+    vars.extend(event_indicators(model));
     let description = if model.source.is_empty() { model.description.clone() } else { format!("{} ({})", model.description, model.source) };
     Table::new(model.name.clone(), description, vars, CAPABILITIES, resource)
 }
@@ -124,9 +126,20 @@ fn derivatives(model: &Model, vars: &[Variable]) -> Vec<Variable> {
             let unit = model.coordinates[j % n].motion.units()[j / n + 1];
             Variable {
                 derivative: Some(state_variable(j)),
-                ..real(format!("der({name})"), format!("Time derivative of {name}"), Usage::DERIVATIVE, unit, Role::Derivative(j))
+                ..real(format!("der({name})"), format!("Time derivative of {name}"), Usage::CALCULATED_LOCAL, unit, Role::Derivative(j))
             }
         })
+        .collect()
+}
+
+/// A nonlinear model's event indicators: local variables, so that FMI 3.0's ModelStructure
+/// can name them.
+fn event_indicators(model: &Arc<Model>) -> Vec<Variable> {
+    let names = Simulator::new(model.clone()).indicator_names();
+    names
+        .into_iter()
+        .enumerate()
+        .map(|(k, (name, description, unit))| real(name, description, Usage::CALCULATED_LOCAL, unit, Role::EventIndicator(k)))
         .collect()
 }
 
@@ -185,6 +198,11 @@ impl Unit for Car {
             Role::Calculated(k) if k < n => self.sim.modes().omega[k],
             Role::Calculated(k) => self.sim.modes().zeta[k - n],
             Role::Derivative(j) => self.sim.state_derivative(j),
+            Role::EventIndicator(k) => {
+                let mut all = vec![0.0; self.table.event_indicators()];
+                self.sim.indicators(&mut all);
+                all[k]
+            }
         }
     }
 
@@ -269,13 +287,20 @@ impl Unit for Car {
         self.sim.state_derivative(j)
     }
 
+    fn event_indicators(&mut self, out: &mut [f64]) {
+        self.sim.indicators(out);
+    }
+
     fn partial(&mut self, unknown: Unknown, known: Known) -> f64 {
-        let ss = self.sim.state_space();
-        match (unknown, known) {
-            (Unknown::Output(o), Known::State(j)) => ss.c[(o, j)],
-            (Unknown::Output(o), Known::Input(i)) => ss.d[(o, i)],
-            (Unknown::Derivative(r), Known::State(j)) => ss.a[(r, j)],
-            (Unknown::Derivative(r), Known::Input(i)) => ss.b[(r, i)],
+        self.sim.partial(unknown, known)
+    }
+
+    /// A table's forces stay at their defaults: independent generic values would put them out
+    /// of order, and which variables depend on which does not hinge on them.
+    fn generic(&self, role: Role, g: f64) -> f64 {
+        match role {
+            Role::Parameter(i) if self.model().is_table_force(i) => self.model().parameters[i].default,
+            _ => g,
         }
     }
 
@@ -285,19 +310,33 @@ impl Unit for Car {
             out.f64s(values);
         }
         out.f64(s.time);
+        // A linear model has no region: its states stay as they were.
+        if self.sim.is_nonlinear() {
+            out.u32(s.region.len() as u32);
+            s.region.iter().for_each(|&r| out.u32(r.into()));
+        }
     }
 
     fn load(&self, r: &mut Reader) -> Result<Car> {
-        let snapshot = Snapshot {
+        let mut snapshot = Snapshot {
             parameters: r.f64s()?,
             start: r.f64s()?,
             state: r.f64s()?,
             inputs: r.f64s()?,
             input_slopes: r.f64s()?,
             time: r.f64()?,
-            // Linear: the FMU layers serve linear models only (see `Definition::from_resource`).
             region: Vec::new(),
         };
+        if self.sim.is_nonlinear() {
+            // `restore` checks the region fits the model; a length is checked before it is used.
+            let len = r.u32()? as usize;
+            if len > 3 * self.model().elements.len() {
+                return Err(Error::Invalid(format!("the saved region's length {len} does not fit {}", self.model().name)));
+            }
+            for _ in 0..len {
+                snapshot.region.push(u16::try_from(r.u32()?).map_err(|_| Error::Invalid("a saved region segment is out of range".into()))?);
+            }
+        }
         let sim = Simulator::restore(self.sim.model().clone(), &snapshot)?;
         Ok(Car { table: self.table.clone(), sim, cell_of: self.cell_of.clone() })
     }

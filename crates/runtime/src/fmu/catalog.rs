@@ -48,22 +48,15 @@ impl Definition {
             ))),
             Err(_) => {
                 let model = models::parse(file, text)?;
-                // The core steps nonlinear models exactly; the FMU layers do not serve them yet
-                // (event indicators, partial derivatives and FMU states by region).
-                if let Some(e) = model.elements.iter().find(|e| !e.is_linear()) {
-                    return Err(Error::Invalid(format!(
-                        "{file}: element {} is nonlinear (a characteristic table, an asymmetric damper, a bump stop or lift-off): this version packages, simulates and analyses linear models only",
-                        e.name
-                    )));
-                }
                 Ok(Definition::car(model, text))
             }
         }
     }
 
     fn car(model: Model, text: &str) -> Definition {
+        let model = Arc::new(model);
         let table = Arc::new(car::table(&model, text.to_string()));
-        Definition { table, kind: Kind::Car(Arc::new(model)), resources: None }
+        Definition { table, kind: Kind::Car(model), resources: None }
     }
 
     fn road(text: &str) -> Definition {

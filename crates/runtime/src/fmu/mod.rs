@@ -75,6 +75,8 @@ pub enum Role {
     Calculated(usize),
     /// Time derivative of continuous state `j`, `der(...)` for Model Exchange.
     Derivative(usize),
+    /// Event indicator `k` of a nonlinear model, for Model Exchange.
+    EventIndicator(usize),
 }
 
 /// One variable; its value reference is its index in [`Table::variables`].
@@ -110,8 +112,8 @@ impl Usage {
     pub const CALCULATED_PARAMETER: Usage = Usage::new(Causality::CalculatedParameter, Variability::Tunable, Some(Initial::Calculated));
     pub const INPUT: Usage = Usage::new(Causality::Input, Variability::Continuous, None);
     pub const OUTPUT: Usage = Usage::new(Causality::Output, Variability::Continuous, Some(Initial::Calculated));
-    /// A state derivative, `der(...)`.
-    pub const DERIVATIVE: Usage = Usage::new(Causality::Local, Variability::Continuous, Some(Initial::Calculated));
+    /// A local variable the unit computes: a state derivative `der(...)`, an event indicator.
+    pub const CALCULATED_LOCAL: Usage = Usage::new(Causality::Local, Variability::Continuous, Some(Initial::Calculated));
 
     const fn new(causality: Causality, variability: Variability, initial: Option<Initial>) -> Usage {
         Usage { causality, variability, initial }
@@ -285,25 +287,18 @@ impl Table {
         self.states.iter().position(|&s| s == v)
     }
 
+    /// How many event indicators the unit has (Model Exchange).
+    pub fn event_indicators(&self) -> usize {
+        self.slots.iter().filter(|s| matches!(s.role, Role::EventIndicator(_))).count()
+    }
+
     /// How many variables have `causality`.
     pub fn count(&self, causality: Causality) -> usize {
         self.variables.iter().filter(|v| v.causality == causality).count()
     }
 }
 
-/// A known of a directional derivative.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Known {
-    State(usize),
-    Input(usize),
-}
-
-/// An unknown of a directional derivative.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Unknown {
-    Output(usize),
-    Derivative(usize),
-}
+pub use ridefmu_core::simulator::{Known, Unknown};
 
 /// A running FMU: the model behind an instance, driven by the FMI layer. The FMI layer checks
 /// value references, types and the calling sequence; a unit checks values (finite, physical)
@@ -372,6 +367,8 @@ pub trait Unit: Send {
     fn nominals(&self, out: &mut [f64]) {
         out.fill(1.0);
     }
+    /// The event indicators now (Model Exchange), as many as the table has.
+    fn event_indicators(&mut self, _out: &mut [f64]) {}
     /// The partial derivative of an unknown with respect to a known, now.
     fn partial(&mut self, unknown: Unknown, known: Known) -> f64;
     /// An admissible value for a Real parameter, start value or input, given a generic number

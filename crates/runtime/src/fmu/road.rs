@@ -139,7 +139,7 @@ pub fn table(resource: String) -> Table {
             "der(distance)",
             "Time derivative of distance: the speed",
             Type::Real,
-            Usage::DERIVATIVE,
+            Usage::CALCULATED_LOCAL,
             Some(SiUnit::MPerS),
             Role::Derivative(0),
         )
@@ -352,7 +352,7 @@ impl Unit for Road {
             Role::Input(_) => self.speed,
             Role::Output(o) => self.output(o),
             Role::Derivative(_) => self.speed,
-            Role::Calculated(_) => unreachable!("the road has no calculated parameters"),
+            Role::Calculated(_) | Role::EventIndicator(_) => unreachable!("the road has no calculated parameters or event indicators"),
         }
     }
 

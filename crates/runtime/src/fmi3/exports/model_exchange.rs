@@ -162,10 +162,7 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
         "fmi3GetEventIndicators",
         MODEL_GETTABLE,
         move || format!("nEventIndicators={nEventIndicators}"),
-        |i| {
-            Out(eventIndicators).slice(nEventIndicators, "eventIndicators")?;
-            i.get_event_indicators(nEventIndicators)
-        },
+        |i| i.get_event_indicators(Out(eventIndicators).slice(nEventIndicators, "eventIndicators")?),
     )
 }
 
@@ -201,8 +198,8 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, nEventIndicators: *mut usize) -> fmi3Status {
-    Instance::with(instance, "fmi3GetNumberOfEventIndicators", SIZES, String::new, |_| {
-        *Out(nEventIndicators).get("nEventIndicators")? = 0;
+    Instance::with(instance, "fmi3GetNumberOfEventIndicators", SIZES, String::new, |i| {
+        *Out(nEventIndicators).get("nEventIndicators")? = i.table().event_indicators();
         Ok(())
     })
 }
