@@ -5,9 +5,11 @@ integrated by scipy's DOP853 and stopped at every kink by its event location, so
 of the integrator straddles one. The car drives up a 6 cm kerb and off it again: the bump stop
 engages, the wheel leaves the road, every kink is crossed many times."""
 
+import ctypes
 import functools
 import subprocess
 
+import fmpy
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -183,3 +185,87 @@ def test_co_simulation_equals_the_event_located_oracle(h):
             continue
         error = np.max(np.abs(got[:, j] - expected[:, j]))
         assert error <= 1e-9 * span, f"h = {h}: {name} off by {error:.3e} of a range {span:.3e}"
+
+
+def road_signal():
+    """The kerb as fmpy's input: repeated times make its steps, which fmpy's Model Exchange
+    loop takes as time events."""
+    signal = np.array([(0.0, 0.0), (UP, 0.0), (UP, KERB), (DOWN, KERB), (DOWN, 0.0), (END, 0.0)],
+                      dtype=[("time", float), ("road.z", float)])
+    return signal
+
+
+@pytest.mark.parametrize("edition", ["FMI 2.0", "FMI 3.0"])
+def test_model_exchange_under_cvode_agrees_with_the_oracle(edition):
+    """fmpy's CVode on the piecewise-linear right-hand side, stopping at each event indicator's
+    zero: within 1e-5 of each output's range at a relative tolerance of 1e-9 — global error of
+    the integrator, which its tolerance bounds per step only, over some 2000 steps and events."""
+    packaged()
+    path = fmus.path(MODEL) if edition == "FMI 2.0" else fmus.path3(MODEL)
+    result = fmpy.simulate_fmu(path, fmi_type="ModelExchange", stop_time=END, output_interval=0.001,
+                               relative_tolerance=1e-9, input=road_signal(), output=NAMES)
+    # Away from the road's steps, where fmpy records both sides at one time.
+    rows = [r for r in result if 0.0 < r["time"] and min(abs(r["time"] - UP), abs(r["time"] - DOWN)) > 1e-9]
+    expected = {n: np.array([oracle_outputs(r["time"], 1e-13)[n] for r in rows]) for n in NAMES}
+    for name in NAMES:
+        if name == "tire.contact":
+            continue
+        got = np.array([r[name] for r in rows])
+        error, span = np.max(np.abs(got - expected[name])), np.ptp(expected[name])
+        assert error <= 1e-5 * span, f"{edition}: {name} off by {error:.3e} of a range {span:.3e}"
+
+
+def test_event_indicators_cross_zero_at_the_kinks():
+    """Each indicator is its argument minus its breakpoint, or the tire's load margin, in the
+    model's order: read through fmpy's Model Exchange instance at states set by hand."""
+    packaged()
+    md = fmus.description(fmus.path(MODEL))
+    assert md.numberOfEventIndicators == 8
+    fmu = fmpy.instantiate_fmu(fmus.unzipped(fmus.path(MODEL)), md, fmi_type="ModelExchange")
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.enterContinuousTimeMode()
+    road = 0.01
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu.setReal([vr["road.z"]], [road])
+    for y in ([0.01, -0.02, 0.3, -0.2], [-0.05, 0.01, -0.4, 0.5], [0.0, 0.2, 0.0, 0.0]):
+        fmu.setContinuousStates((ctypes.c_double * 4)(*y), 4)
+        indicators = (ctypes.c_double * 8)()
+        fmu.getEventIndicators(indicators, 8)
+        got = np.array(indicators)
+        e, rate = y[0] - y[1], y[2] - y[3]
+        expected = [e - b for b in SPRING[0][1:-1]] + [rate - b for b in DAMPER[0][1:-1]]
+        expected += [e + CLEARANCE, STATIC_LOAD - TIRE * (y[1] - road)]
+        assert np.allclose(got, expected, rtol=1e-14, atol=1e-12), (y, got, expected)
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def test_fmu_states_carry_the_run_across_kinks():
+    """Saved mid-run (bump stop engaged), serialized, restored into a fresh instance: the rest
+    of the run is the same bit for bit as the run that went on."""
+    packaged()
+    h = 0.01
+
+    def run(slave, k0, k1):
+        rows = []
+        for k in range(k0, k1):
+            slave.set({"road.z": road_at(k * h + 1e-12)})
+            slave.fmu.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+            rows.append(slave.get(NAMES))
+        return rows
+
+    first = fmus.Slave(MODEL)
+    first.initialize()
+    run(first, 0, 13)
+    assert first.get(["bumpstop.force"])[0] > 0, "the save point should be in contact"
+    state = first.fmu.getFMUstate()
+    blob = first.fmu.serializeFMUstate(state)
+    went_on = run(first, 13, 150)
+    second = fmus.Slave(MODEL, name="restored")
+    second.initialize()
+    second.fmu.setFMUstate(second.fmu.deSerializeFMUstate(blob))
+    assert run(second, 13, 150) == went_on
+    first.close()
+    second.close()
