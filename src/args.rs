@@ -38,16 +38,20 @@ fn from_file(path: &Path) -> Result<Chosen> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
     let definition = Definition::from_resource(&path.display().to_string(), &text)?;
     let model = definition.model().expect("model files are cars").clone();
-    // The analyses would give the linearization's numbers without saying so, and simulate's
-    // statistics (lift-off) assume a linear tire: refused until they speak of it.
-    if let Some(e) = model.elements.iter().find(|e| !e.is_linear()) {
-        return Err(Error::Invalid(format!(
-            "{}: element {} is nonlinear (a characteristic table, an asymmetric damper, a bump stop or lift-off): `ridefmu package` packages it as an FMU; the analyses and simulate serve linear models only in this version",
-            path.display(),
-            e.name
-        )));
-    }
     Ok(Chosen { model, definition, file: Some(path.to_path_buf()) })
+}
+
+/// `chosen` for an analysis of the linear model (`command`): a nonlinear model is refused by
+/// name, since its numbers would be the linearization's without saying so.
+pub fn linear_only(chosen: Chosen, command: &str) -> Result<Chosen> {
+    match chosen.model.elements.iter().find(|e| !e.is_linear()) {
+        None => Ok(chosen),
+        Some(e) => Err(Error::Invalid(format!(
+            "{}: element {} is nonlinear (a characteristic table, an asymmetric damper, a bump stop or lift-off): `ridefmu {command}` serves linear models only in this version; `ridefmu simulate` runs it and `ridefmu package` packages it as an FMU",
+            chosen.file.as_deref().map_or(chosen.model.name.clone(), |f| f.display().to_string()),
+            e.name
+        ))),
+    }
 }
 
 pub fn shipped_names() -> String {

@@ -44,7 +44,7 @@ fn a_nonlinear_model_packages_and_the_analyses_refuse_it_by_name() {
         .replace("stiffness = 10000", "stiffness = 10000\ndamping = { rebound = 3000, compression = 1000 }");
     std::fs::write(here.join("car.toml"), text).unwrap();
     let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_ridefmu")).args(args).current_dir(&here).output().unwrap();
-    let packaged = run(&["package", "--model", "car.toml", "--out", "out"]);
+    let packaged = run(&["package", "--model", "car.toml", "--out", "out", "--platform", "linux64"]);
     assert!(packaged.status.success(), "{}", String::from_utf8_lossy(&packaged.stderr));
     let mut archive = zip::ZipArchive::new(std::fs::File::open(here.join("out/QuarterCar2DOF.fmu")).unwrap()).unwrap();
     let description = std::io::read_to_string(archive.by_name("modelDescription.xml").unwrap()).unwrap();
@@ -55,7 +55,35 @@ fn a_nonlinear_model_packages_and_the_analyses_refuse_it_by_name() {
         let output = run(analysis);
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(!output.status.success(), "{analysis:?}");
-        assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("linear models only"), "{stderr}");
+        assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("`ridefmu simulate` runs it"), "{stderr}");
     }
+    std::fs::remove_dir_all(&here).unwrap();
+}
+
+/// The new user: a 15 cm bump at 50 km/h. The nonlinear quarter car sits on its bump
+/// stop and its wheel leaves the road, and the summary says so, with the time of each; the
+/// tire never pulls (its dynamic load stays at or above minus its static load).
+#[test]
+fn simulate_counts_bump_stop_hits_and_time_in_the_air() {
+    let here = std::env::temp_dir().join(format!("ridefmu-nonlinear-simulate-{}", std::process::id()));
+    std::fs::create_dir_all(&here).unwrap();
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/models/nonlinear/QuarterCarNonlinear.toml");
+    let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_ridefmu")).args(args).current_dir(&here).output().unwrap();
+    // The road unit a user packages beside the car (linux64 only: this test runs here).
+    let road = run(&["package", "Road", "--out", "fmu", "--platform", "linux64"]);
+    assert!(road.status.success(), "{}", String::from_utf8_lossy(&road.stderr));
+    let output =
+        run(&["simulate", "--model", file, "--road", "bump", "--set", "bump.height=0.15", "--duration", "3", "--json", "--out", "run.csv"]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let (tire, stop) = (&json["summary"]["tire.force"], &json["summary"]["bumpstop.force"]);
+    assert!(tire["liftoff_count"].as_u64().unwrap() >= 1 && tire["airborne_time"].as_f64().unwrap() > 0.01, "{json}");
+    assert!(stop["contact_count"].as_u64().unwrap() >= 1 && stop["contact_time"].as_f64().unwrap() > 0.01, "{json}");
+    let csv = std::fs::read_to_string(here.join("run.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let column = header.iter().position(|h| *h == "tire.force").unwrap();
+    let static_load = (271.25 + 40.0) * 9.80665;
+    let least = csv.lines().skip(1).map(|l| l.split(',').nth(column).unwrap().parse::<f64>().unwrap()).fold(f64::INFINITY, f64::min);
+    assert!((least + static_load).abs() <= 1e-9 * static_load, "least dynamic load {least} N, static load {static_load} N");
     std::fs::remove_dir_all(&here).unwrap();
 }

@@ -49,7 +49,7 @@ pub struct CompareArgs {
 
 impl CompareArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = args::model(Some(&self.model), None)?;
+        let chosen = args::linear_only(args::model(Some(&self.model), None)?, "compare")?;
         let options = Options {
             road_class: self.road_class,
             speed: self.speed.value()?,

@@ -18,7 +18,7 @@ pub struct ModesArgs {
 
 impl ModesArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.chosen()?;
+        let chosen = self.model.linear("modes")?;
         run(&chosen.model, &self.common.parameters(&chosen.model)?, self.common.json)
     }
 }

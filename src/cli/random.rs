@@ -24,7 +24,7 @@ pub struct RandomArgs {
 
 impl RandomArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.chosen()?;
+        let chosen = self.model.linear("random")?;
         let parameters = self.common.parameters(&chosen.model)?;
         run(&chosen.model, &parameters, args::positive("--s0", self.s0)?, self.common.json)
     }

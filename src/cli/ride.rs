@@ -36,7 +36,7 @@ pub struct RideArgs {
 
 impl RideArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.chosen()?;
+        let chosen = self.model.linear("ride")?;
         let car = match &self.controller {
             Some(name) => Arc::new(ridefmu_core::control::closed_loop(&chosen.model, Law::from_name(name)?)?),
             None => chosen.model.clone(),

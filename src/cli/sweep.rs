@@ -66,7 +66,7 @@ pub struct SweepArgs {
 
 impl SweepArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.chosen()?;
+        let chosen = self.model.linear("sweep")?;
         let parameters = args::parameters(&chosen.model, &args::assignments(&chosen.model, &self.set)?, false)?;
         let road = self.road.road()?;
         let (x, y) = args::point("--seat", &self.seat)?;

@@ -1,5 +1,6 @@
 //! The ride summary of a run, gathered step by step: RMS, Wk-weighted RMS, peak and VDV of
-//! `body.a`, RMS and peak of suspension deflections and tire forces, and tire lift-offs.
+//! `body.a`, RMS and peak of suspension deflections and tire forces, tire lift-offs (a linear
+//! tire's pull on the road; a lift-off tire's time in the air) and bump-stop contacts.
 
 use std::fmt::Write;
 
@@ -62,6 +63,28 @@ impl Weighting {
     }
 }
 
+/// A contact a nonlinear element makes and breaks: a lift-off tire's with the road (counted when
+/// it lifts off), a bump stop's (counted when it engages).
+struct Contact {
+    /// Position in `Summary::outputs` of the element's force.
+    force: usize,
+    /// Where in the outputs read the element's own contact flag or force is.
+    source: usize,
+    kind: ContactKind,
+    events: usize,
+    /// Time spent lifted off (a tire) or engaged (a bump stop), s.
+    time: f64,
+    active: bool,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum ContactKind {
+    /// `source` is `<tire>.contact`: active when 0.
+    LiftOff,
+    /// `source` is `<stop>.force`: active when positive.
+    BumpStop,
+}
+
 /// The ride summary of a run.
 pub struct Summary {
     body: Moments,
@@ -70,8 +93,10 @@ pub struct Summary {
     weighting: Weighting,
     /// `(output index, name, moments)` of suspension deflections and tire forces.
     outputs: Vec<(usize, String, Moments)>,
-    /// Static load and lift-off events of each tire force, by position in `outputs`.
+    /// Static load and lift-off events of each linear tire's force, by position in `outputs`:
+    /// when a linear tire would pull on the road.
     liftoff: Vec<(usize, f64, usize, bool)>,
+    contacts: Vec<Contact>,
     h: f64,
     body_index: usize,
 }
@@ -81,17 +106,31 @@ impl Summary {
         let index = |name: &str| names.iter().position(|n| n == name);
         let body_index = index("body.a").ok_or_else(|| Error::Invalid(format!("{} has no body.a output", model.name)))?;
         let loads = static_loads(model, parameters);
-        let (mut outputs, mut liftoff) = (Vec::new(), Vec::new());
+        let (mut outputs, mut liftoff, mut contacts) = (Vec::new(), Vec::new(), Vec::new());
         for output in &model.outputs {
-            let tire = match output.quantity {
-                Quantity::Deflection(e) if model.elements[e].kind == ElementKind::Suspension => None,
-                Quantity::TireForce(e) => Some(loads.iter().find(|(i, _)| *i == e).map_or(f64::INFINITY, |l| l.1)),
+            let source = index(&output.name).expect("every output is read");
+            match output.quantity {
+                Quantity::Deflection(e) if model.elements[e].kind == ElementKind::Suspension => {}
+                Quantity::TireForce(e) => {
+                    let element = &model.elements[e];
+                    let (kind, source) = match (element.kind, element.liftoff) {
+                        (ElementKind::BumpStop, _) => (ContactKind::BumpStop, source),
+                        (_, Some(_)) => {
+                            let flag = index(&format!("{}.contact", element.name)).expect("a lift-off tire has a contact output");
+                            (ContactKind::LiftOff, flag)
+                        }
+                        (_, None) => {
+                            let load = loads.iter().find(|(i, _)| *i == e).map_or(f64::INFINITY, |l| l.1);
+                            liftoff.push((outputs.len(), load, 0, false));
+                            outputs.push((source, output.name.clone(), Moments::default()));
+                            continue;
+                        }
+                    };
+                    contacts.push(Contact { force: outputs.len(), source, kind, events: 0, time: 0.0, active: false });
+                }
                 _ => continue,
-            };
-            if let Some(load) = tire {
-                liftoff.push((outputs.len(), load, 0, false));
             }
-            outputs.push((index(&output.name).expect("every output is read"), output.name.clone(), Moments::default()));
+            outputs.push((source, output.name.clone(), Moments::default()));
         }
         Ok(Summary {
             body: Moments::default(),
@@ -100,6 +139,7 @@ impl Summary {
             weighting: Weighting::new(h),
             outputs,
             liftoff,
+            contacts,
             h,
             body_index,
         })
@@ -126,6 +166,18 @@ impl Summary {
             }
             *lifted = off;
         }
+        for c in &mut self.contacts {
+            let y = y[c.source];
+            let active = match c.kind {
+                ContactKind::LiftOff => y == 0.0,
+                ContactKind::BumpStop => y > 0.0,
+            };
+            if active {
+                c.events += usize::from(!c.active);
+                c.time += self.h;
+            }
+            c.active = active;
+        }
     }
 
     /// `{"body.a": {"rms", "rms_wk", "peak", "vdv"}, ...}`.
@@ -143,6 +195,14 @@ impl Summary {
                 entry.insert("static_load".into(), (*load).into());
                 entry.insert("liftoff_count".into(), (*events).into());
             }
+            if let Some(c) = self.contacts.iter().find(|c| c.force == k) {
+                let (count, time) = match c.kind {
+                    ContactKind::LiftOff => ("liftoff_count", "airborne_time"),
+                    ContactKind::BumpStop => ("contact_count", "contact_time"),
+                };
+                entry.insert(count.into(), c.events.into());
+                entry.insert(time.into(), c.time.into());
+            }
             map.insert(name.clone(), Value::Object(entry));
         }
         Value::Object(map)
@@ -150,7 +210,7 @@ impl Summary {
 
     /// The summary as the table `ridefmu simulate` prints.
     pub fn table(&self) -> String {
-        let mut s = format!("{:<30} {:>12} {:>12} {:>12} {:>12}\n", "output", "RMS", "Wk RMS", "peak", "VDV / lift-offs");
+        let mut s = format!("{:<30} {:>12} {:>12} {:>12} {:>12}\n", "output", "RMS", "Wk RMS", "peak", "VDV / events");
         let b = &self.body;
         let _ = writeln!(
             s,
@@ -162,7 +222,11 @@ impl Summary {
             sci(self.fourth_power.powf(0.25), 4)
         );
         for (k, (_, name, m)) in self.outputs.iter().enumerate() {
-            let events = self.liftoff.iter().find(|l| l.0 == k).map_or(String::new(), |l| l.2.to_string());
+            let contact = self.contacts.iter().find(|c| c.force == k).map(|c| match c.kind {
+                ContactKind::LiftOff => format!("{} off, {} s", c.events, sci(c.time, 3)),
+                ContactKind::BumpStop => format!("{} hits, {} s", c.events, sci(c.time, 3)),
+            });
+            let events = self.liftoff.iter().find(|l| l.0 == k).map(|l| l.2.to_string()).or(contact).unwrap_or_default();
             let _ = writeln!(s, "{:<30} {:>12} {:>12} {:>12} {:>12}", name, sci(m.rms(), 4), "", sci(m.peak, 4), events);
         }
         s

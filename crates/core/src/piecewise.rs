@@ -10,8 +10,12 @@
 //!
 //! The bound: along an exact trajectory with first-order-hold inputs, `ẍ(t) = e^{A t} ẍ(0)`
 //! (the inputs' second derivative is zero), so a switching function `s = w·x + v·u + s₀` has
-//! `|s''| ≤ ‖D w‖ e^{ν t} ‖D⁻¹ ẍ(0)‖` over a piece, `D` the balancing diagonal of `A` and `ν`
-//! the Frobenius norm of `D⁻¹ A D`; `s` then lies above its chord minus `|s''|max τ(δ-τ)/2`.
+//! `s''(t) = w·ẍ(0) + w·(e^{A t} - 1) ẍ(0)`, and `|s''| ≤ |w·ẍ(0)| + ‖D w‖ (e^{ν t} - 1)
+//! ‖D⁻¹ ẍ(0)‖` over a piece, `D` the balancing diagonal of `A` and `ν` the Frobenius norm of
+//! `D⁻¹ A D`; `s` then lies above its chord minus `|s''|max τ(δ-τ)/2`. The first term keeps the
+//! bound as small as `s''` itself where a trajectory leaves a boundary tangentially (from rest
+//! on a breakpoint, `s` growing as `t³`): pieces then grow with the distance from the boundary
+//! instead of shrinking without end.
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -66,6 +70,8 @@ pub type Region = Vec<u16>;
 #[derive(Clone, Debug)]
 struct Switch {
     row: Vec<f64>,
+    /// The state part of `row` times `D`: with `D⁻¹ ẍ(0)`, `s''(0)`.
+    scaled: Vec<f64>,
     /// `‖D w‖` of the state part of `row`, for the bound of `s''`.
     weight: f64,
     law: usize,
@@ -87,7 +93,7 @@ enum Verdict {
 #[derive(Clone, Debug)]
 struct Piece {
     discrete: Discrete,
-    /// `e^{ν δ}` with a margin for its roundoff.
+    /// `e^{ν δ} - 1` with a margin for its roundoff.
     growth: f64,
     /// `δ² / 2`.
     half_square: f64,
@@ -346,9 +352,10 @@ impl Piecewise {
     /// The boundaries of `region`: each segment's two ends and the contact's change.
     fn switches(&self, region: &Region, scale: &[f64]) -> Vec<Switch> {
         let mut switches = Vec::new();
-        let weight = |row: &[f64]| row[..self.states].iter().zip(scale).map(|(w, d)| (w * d).powi(2)).sum::<f64>().sqrt();
         let mut add = |row: Vec<f64>, law: usize, part: Part, to: u16| {
-            switches.push(Switch { weight: weight(&row), row, law, part, to });
+            let scaled: Vec<f64> = row[..self.states].iter().zip(scale).map(|(w, d)| w * d).collect();
+            let weight = scaled.iter().map(|x| x * x).sum::<f64>().sqrt();
+            switches.push(Switch { weight, scaled, row, law, part, to });
         };
         for (l, law) in self.laws.iter().enumerate() {
             let segments = [region[3 * l] as usize, region[3 * l + 1] as usize];
@@ -477,7 +484,8 @@ impl Piecewise {
         }
         let mut state: Vec<f64> = self.w.clone();
         state.extend_from_slice(du);
-        let jerk = (&system.jerk * DVector::from_vec(state)).norm();
+        let second = &system.jerk * DVector::from_vec(state);
+        let jerk = second.norm();
         let mut verdict = Verdict::Proved;
         for s in &system.switches {
             // Below the roundoff of s, its sign is noise: the regions on both sides give the
@@ -485,7 +493,9 @@ impl Piecewise {
             let noise = ROUNDOFF * (magnitude(&s.row, &self.w) + magnitude(&s.row, next));
             let (start, end) = (dot(&s.row, &self.w), dot(&s.row, next));
             let (s0, s1) = (start.max(0.0) + noise, end + noise);
-            let k = s.weight * piece.growth * jerk * piece.half_square;
+            // |s''(0)| (with the roundoff of its sum) and how far s'' can move from it.
+            let now = dot(&s.scaled, second.as_slice()).abs() + ROUNDOFF * magnitude(&s.scaled, second.as_slice());
+            let k = (now + s.weight * piece.growth * jerk) * piece.half_square;
             // The chord minus k p (1 - p) over p in [0, 1]: its least value (with k = 0, s is
             // its chord).
             let p = (s0 - s1 + k) / (2.0 * k);
@@ -513,7 +523,7 @@ impl Piecewise {
         }
         let delta = piece_size(h, level);
         let discrete = Discrete::try_new(&system.a, &system.b, delta, 0)?;
-        let piece = Piece { discrete, growth: (system.nu * delta).exp() * (1.0 + 1e-9), half_square: 0.5 * delta * delta };
+        let piece = Piece { discrete, growth: (system.nu * delta).exp_m1() * (1.0 + 1e-9), half_square: 0.5 * delta * delta };
         let owned = Arc::make_mut(system);
         let i = match owned.pieces.iter().position(|(k, _)| *k == key) {
             Some(i) => i,

@@ -523,8 +523,9 @@ mod tests {
 
     fn shipped_and_example_models() -> Vec<Model> {
         let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/models");
-        let examples = std::fs::read_dir(&folder).expect("the example model files").map(|entry| {
-            let path = entry.expect("an example model file").path();
+        // The linear examples: the nonlinear ones (in nonlinear/) step region by region.
+        let files = std::fs::read_dir(&folder).expect("the example model files").map(|entry| entry.expect("an example model file").path());
+        let examples = files.filter(|path| path.extension().is_some_and(|x| x == "toml")).map(|path| {
             let text = std::fs::read_to_string(&path).expect("an example model file");
             crate::models::parse(&path.display().to_string(), &text).expect("a valid example model file")
         });

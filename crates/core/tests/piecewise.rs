@@ -105,6 +105,34 @@ fn a_long_step_across_kinks_is_the_short_steps_result() {
     }
 }
 
+/// From rest on the breakpoints at zero (a tabulated spring and damper), the road starting to
+/// rise under first-order hold: the trajectory leaves the kinks tangentially, the extension
+/// growing as t³. One step of 1 ms is ten steps of 0.1 ms along the same input ramp.
+#[test]
+fn leaving_a_kink_tangentially_from_rest_is_stepped() {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/models/nonlinear/QuarterCarNonlinear.toml")).unwrap();
+    let model = Arc::new(parse("QuarterCarNonlinear.toml", &text).expect("the example is valid"));
+    let (slope_z, slope_v) = (0.2, 40.0);
+    let mut one = Simulator::new(model.clone());
+    one.set_input_slope(0, slope_z).unwrap();
+    one.set_input_slope(1, slope_v).unwrap();
+    one.step(1e-3).unwrap();
+    let mut many = Simulator::new(model);
+    for k in 0..10 {
+        let t = k as f64 * 1e-4;
+        many.set_input(0, slope_z * t).unwrap();
+        many.set_input(1, slope_v * t).unwrap();
+        many.set_input_slope(0, slope_z).unwrap();
+        many.set_input_slope(1, slope_v).unwrap();
+        many.step(1e-4).unwrap();
+    }
+    assert!(one.state().iter().any(|x| *x != 0.0));
+    for (a, b) in one.state().iter().zip(many.state()) {
+        assert!((a - b).abs() <= 1e-10 * b.abs().max(1e-9), "{a} vs {b}");
+    }
+}
+
 /// Classical Runge–Kutta over the right-hand side the simulator gives Model Exchange, road
 /// held per communication step, 1000 substeps each: its error (fourth order between kinks,
 /// second order across one) is far below the tolerance.
