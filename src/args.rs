@@ -41,6 +41,18 @@ fn from_file(path: &Path) -> Result<Chosen> {
     Ok(Chosen { model, definition, file: Some(path.to_path_buf()) })
 }
 
+/// What an analysis of the linear model prints first of a nonlinear one (none for a linear
+/// one): that its numbers are the linearization's. Its JSON says `"linearized": true`.
+pub fn linearization(model: &Model) -> Option<String> {
+    let nonlinear: Vec<&str> = model.elements.iter().filter(|e| !e.is_linear()).map(|e| e.name.as_str()).collect();
+    (!nonlinear.is_empty()).then(|| {
+        format!(
+            "linearized about the static equilibrium: {} at each characteristic's slope at 0 (a bump stop open, a lift-off tire in contact); `ridefmu simulate` runs the model itself",
+            nonlinear.join(", ")
+        )
+    })
+}
+
 /// `chosen` for an analysis of the linear model (`command`): a nonlinear model is refused by
 /// name, since its numbers would be the linearization's without saying so.
 pub fn linear_only(chosen: Chosen, command: &str) -> Result<Chosen> {

@@ -33,11 +33,11 @@ fn walk(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
     found
 }
 
-/// A model file with a nonlinear element packages into an FMU with its event indicators, and
-/// the analyses, which would give the linearization's numbers without saying so, refuse it by
-/// name.
+/// A model file with a nonlinear element packages into an FMU with its event indicators; the
+/// analyses that serve its linearization say so first (and in the JSON), the others refuse it
+/// by name.
 #[test]
-fn a_nonlinear_model_packages_and_the_analyses_refuse_it_by_name() {
+fn a_nonlinear_model_packages_and_the_analyses_say_they_linearize_it() {
     let here = std::env::temp_dir().join(format!("ridefmu-nonlinear-{}", std::process::id()));
     std::fs::create_dir_all(&here).unwrap();
     let text = include_str!("../crates/core/src/models/QuarterCar2DOF.toml")
@@ -51,12 +51,19 @@ fn a_nonlinear_model_packages_and_the_analyses_refuse_it_by_name() {
     // The damper's one kink, at zero extension rate.
     assert!(description.contains(r#"numberOfEventIndicators="1""#), "{description}");
     assert!(description.contains(r#"name="suspension.damping.kink[1]""#), "{description}");
-    for analysis in [&["modes", "car.toml"][..], &["ride", "car.toml", "--road-class", "C", "--speed", "80km/h"]] {
+    let ride = ["ride", "car.toml", "--road-class", "C", "--speed", "80km/h"];
+    for analysis in [&["modes", "car.toml"][..], &ride, &["random", "car.toml"]] {
         let output = run(analysis);
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert!(!output.status.success(), "{analysis:?}");
-        assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("`ridefmu simulate` runs it"), "{stderr}");
+        assert!(output.status.success(), "{analysis:?}: {}", String::from_utf8_lossy(&output.stderr));
+        let stdout = String::from_utf8_lossy(&output.stdout);
+        assert!(stdout.starts_with("linearized about the static equilibrium: suspension at"), "{stdout}");
+        let json: serde_json::Value = serde_json::from_slice(&run(&[analysis, &["--json"]].concat()).stdout).unwrap();
+        assert_eq!(json["linearized"], true, "{analysis:?}");
     }
+    let harmonic = run(&["harmonic", "car.toml", "--wavelength", "10", "--speed", "10"]);
+    let stderr = String::from_utf8_lossy(&harmonic.stderr);
+    assert!(!harmonic.status.success());
+    assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("`ridefmu simulate` runs it"), "{stderr}");
     std::fs::remove_dir_all(&here).unwrap();
 }
 

@@ -1,6 +1,7 @@
 //! `ridefmu modes`: natural frequencies, modal damping and mass-normalized mode shapes.
 
 use clap::Args;
+use ridefmu::args;
 use ridefmu_core::assembly::{Mechanics, Modes};
 use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;
@@ -18,7 +19,7 @@ pub struct ModesArgs {
 
 impl ModesArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.linear("modes")?;
+        let chosen = self.model.chosen()?;
         run(&chosen.model, &self.common.parameters(&chosen.model)?, self.common.json)
     }
 }
@@ -31,6 +32,7 @@ pub fn run(model: &Model, parameters: &[f64], as_json: bool) -> Result<()> {
     if as_json {
         let out = json!({
             "model": model.name,
+            "linearized": !model.is_linear(),
             "omega": modes.omega,
             "zeta": modes.zeta,
             "modal_damping": modes.modal_damping,
@@ -39,6 +41,9 @@ pub fn run(model: &Model, parameters: &[f64], as_json: bool) -> Result<()> {
         });
         println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
         return Ok(());
+    }
+    if let Some(note) = args::linearization(model) {
+        println!("{note}");
     }
     println!("{}: undamped modes (shapes mass-normalized, u^T M u = I)", model.name);
     print!("{:>4} {:>12} {:>10} {:>8}", "mode", "omega rad/s", "f Hz", "zeta");

@@ -24,7 +24,7 @@ pub struct RandomArgs {
 
 impl RandomArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.linear("random")?;
+        let chosen = self.model.chosen()?;
         let parameters = self.common.parameters(&chosen.model)?;
         run(&chosen.model, &parameters, args::positive("--s0", self.s0)?, self.common.json)
     }
@@ -42,9 +42,12 @@ pub fn run(model: &Model, parameters: &[f64], s0: f64, as_json: bool) -> Result<
             };
             coordinates.insert(r.coordinate.clone(), entry);
         }
-        let out = json!({"model": model.name, "s0": s0, "beta": beta, "coordinates": coordinates});
+        let out = json!({"model": model.name, "linearized": !model.is_linear(), "s0": s0, "beta": beta, "coordinates": coordinates});
         println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
         return Ok(());
+    }
+    if let Some(note) = args::linearization(model) {
+        println!("{note}");
     }
     println!("{}: white-noise force of level S0 = {s0} N^2 s/rad on every wheel (two-sided, uncorrelated), beta = {beta} s", model.name);
     println!("{:<16} {:>14} {:>14} {:>18} {:>10}", "coordinate", "modal-diagonal", "exact", "modal x beta/S0", "error");

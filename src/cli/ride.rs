@@ -36,7 +36,7 @@ pub struct RideArgs {
 
 impl RideArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.linear("ride")?;
+        let chosen = self.model.chosen()?;
         let car = match &self.controller {
             Some(name) => Arc::new(ridefmu_core::control::closed_loop(&chosen.model, Law::from_name(name)?)?),
             None => chosen.model.clone(),
@@ -140,6 +140,7 @@ pub fn to_json(model: &Model, road: &Road, metrics: &[Metric], method: &str) -> 
     }
     json!({
         "model": model.name,
+        "linearized": !model.is_linear(),
         "road_class": road.class.to_ascii_uppercase(),
         "speed": road.speed,
         "tracks": format!("{:?}", road.tracks),
@@ -160,6 +161,9 @@ pub fn run(model: &Model, parameters: &[f64], road: &Road, as_json: bool) -> Res
     if as_json {
         println!("{}", serde_json::to_string_pretty(&to_json(model, road, &metrics, method)).expect("JSON"));
         return Ok(());
+    }
+    if let Some(note) = args::linearization(model) {
+        println!("{note}");
     }
     println!(
         "{} on an ISO 8608 class {} road at {:.2} m/s ({:.1} km/h){}",
