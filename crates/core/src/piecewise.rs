@@ -111,7 +111,7 @@ struct System {
     jerk: DMatrix<f64>,
     nu: f64,
     /// Pieces by step size and level.
-    pieces: Vec<(u64, Vec<Option<Piece>>)>,
+    pieces: Vec<(u64, Vec<Option<Arc<Piece>>>)>,
 }
 
 /// The nonlinear part of a running model: its laws, present region and the regions' systems.
@@ -512,7 +512,7 @@ impl Piecewise {
     }
 
     /// The discretization of piece `level` of step `h` in `system`, made on first use.
-    fn piece(&mut self, system: &mut Arc<System>, h: f64, level: u32) -> Result<Piece> {
+    fn piece(&mut self, system: &mut Arc<System>, h: f64, level: u32) -> Result<Arc<Piece>> {
         let key = h.to_bits();
         let levels = match system.pieces.iter().position(|(k, _)| *k == key) {
             Some(i) => &system.pieces[i].1,
@@ -523,7 +523,9 @@ impl Piecewise {
         }
         let delta = piece_size(h, level);
         let discrete = Discrete::try_new(&system.a, &system.b, delta, 0)?;
-        let piece = Piece { discrete, growth: (system.nu * delta).exp_m1() * (1.0 + 1e-9), half_square: 0.5 * delta * delta };
+        let piece = Arc::new(Piece { discrete, growth: (system.nu * delta).exp_m1() * (1.0 + 1e-9), half_square: 0.5 * delta * delta });
+        // The cache's reference dropped first, so that the system is extended, not copied.
+        self.systems.remove(&self.region);
         let owned = Arc::make_mut(system);
         let i = match owned.pieces.iter().position(|(k, _)| *k == key) {
             Some(i) => i,
