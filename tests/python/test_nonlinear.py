@@ -269,3 +269,29 @@ def test_fmu_states_carry_the_run_across_kinks():
     assert run(second, 13, 150) == went_on
     first.close()
     second.close()
+
+
+def test_a_table_out_of_order_at_run_time_is_refused_and_changes_nothing():
+    """A damper force set below its neighbour (a damper that pushes) and a spring force not
+    increasing are fmi2Error with the parameter named; the run goes on as if never asked."""
+    packaged()
+    messages = []
+    fmu, vr = fmus.instantiate_logged(MODEL, messages)
+    twin = fmus.Slave(MODEL, name="twin")
+    fmu.setupExperiment(startTime=0.0)
+    for f in (fmu, twin.fmu):
+        f.enterInitializationMode()
+        f.exitInitializationMode()
+    for name, value in [("suspension.damping.force[2]", -1600.0), ("suspension.stiffness.force[4]", -100.0)]:
+        with pytest.raises(fmpy.fmi1.FMICallException):
+            fmu.setReal([vr[name]], [value])
+        assert name in messages[-1], messages[-1]
+    for k in range(40):
+        t = k * 0.01
+        for f in (fmu, twin.fmu):
+            f.setReal([vr["road.z"]], [road_at(t + UP)])
+            f.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
+    assert fmu.getReal([vr[n] for n in NAMES]) == twin.get(NAMES)
+    fmu.terminate()
+    fmu.freeInstance()
+    twin.close()
