@@ -42,12 +42,13 @@ fn from_file(path: &Path) -> Result<Chosen> {
 }
 
 /// What an analysis of the linear model prints first of a nonlinear one (none for a linear
-/// one): that its numbers are the linearization's. Its JSON says `"linearized": true`.
-pub fn linearization(model: &Model) -> Option<String> {
+/// one): that `what` is the linearization's, and what is the model `itself`. Its JSON says
+/// `"linearized": true`.
+pub fn linearization(model: &Model, what: &str, itself: &str) -> Option<String> {
     let nonlinear: Vec<&str> = model.elements.iter().filter(|e| !e.is_linear()).map(|e| e.name.as_str()).collect();
     (!nonlinear.is_empty()).then(|| {
         format!(
-            "linearized about the static equilibrium: {} at each characteristic's slope at 0 (a bump stop open, a lift-off tire in contact); `ridefmu simulate` runs the model itself",
+            "{what} linearized about the static equilibrium: {} at each characteristic's slope at 0 (a bump stop open, a lift-off tire in contact); {itself}",
             nonlinear.join(", ")
         )
     })

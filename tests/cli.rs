@@ -56,13 +56,21 @@ fn a_nonlinear_model_packages_and_the_analyses_say_they_linearize_it() {
         let output = run(analysis);
         assert!(output.status.success(), "{analysis:?}: {}", String::from_utf8_lossy(&output.stderr));
         let stdout = String::from_utf8_lossy(&output.stdout);
-        assert!(stdout.starts_with("linearized about the static equilibrium: suspension at"), "{stdout}");
+        assert!(stdout.starts_with("everything below linearized about the static equilibrium: suspension at"), "{stdout}");
         let json: serde_json::Value = serde_json::from_slice(&run(&[analysis, &["--json"]].concat()).stdout).unwrap();
         assert_eq!(json["linearized"], true, "{analysis:?}");
     }
-    let harmonic = run(&["harmonic", "car.toml", "--wavelength", "10", "--speed", "10"]);
-    let stderr = String::from_utf8_lossy(&harmonic.stderr);
-    assert!(!harmonic.status.success());
+    // harmonic's steady state is the linearization's, its run the model itself.
+    let harmonic = ["harmonic", "car.toml", "--wavelength", "10", "--speed", "10", "--duration", "2"];
+    let output = run(&harmonic);
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(stdout.starts_with("the steady state linearized about") && stdout.contains("the run tail is the model itself"), "{stdout}");
+    let json: serde_json::Value = serde_json::from_slice(&run(&[&harmonic[..], &["--json"]].concat()).stdout).unwrap();
+    assert_eq!(json["linearized"], true);
+    let sweep = run(&["sweep", "car.toml", "--road-class", "C", "--speed", "80km/h"]);
+    let stderr = String::from_utf8_lossy(&sweep.stderr);
+    assert!(!sweep.status.success());
     assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("`ridefmu simulate` runs it"), "{stderr}");
     std::fs::remove_dir_all(&here).unwrap();
 }

@@ -67,7 +67,7 @@ pub struct HarmonicArgs {
 
 impl HarmonicArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.linear("harmonic")?;
+        let chosen = self.model.chosen()?;
         let model = &chosen.model;
         let assignments = args::assignments(model, &self.common.set)?;
         let excitation = Excitation {
@@ -283,6 +283,8 @@ pub fn to_json(model: &Model, e: &Excitation, r: &Response) -> serde_json::Value
     let inputs: Map<String, serde_json::Value> = r.inputs.iter().map(|(n, v)| (n.clone(), json!(v))).collect();
     json!({
         "model": model.name,
+        // The steady state's; the run is the model itself.
+        "linearized": !model.is_linear(),
         "wavelength": e.wavelength,
         "speed": e.speed,
         "amplitude": e.amplitude,
@@ -320,6 +322,9 @@ pub fn plot(path: &Path, title: &str, r: &Response) -> Result<()> {
 }
 
 pub fn print(model: &Model, e: &Excitation, r: &Response) {
+    if let Some(note) = args::linearization(model, "the steady state", "the run tail is the model itself") {
+        println!("{note}");
+    }
     println!(
         "{}: road Y sin(2 pi v t / L), Y = {} m, L = {} m, v = {:.3} m/s: omega = {:.4} rad/s ({:.4} Hz); {} s from rest in steps of {} s through the FMU",
         model.name,

@@ -42,7 +42,7 @@ pub fn run(model: &Model, parameters: &[f64], as_json: bool) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
         return Ok(());
     }
-    if let Some(note) = args::linearization(model) {
+    if let Some(note) = args::linearization(model, "everything below", "`ridefmu simulate` runs the model itself") {
         println!("{note}");
     }
     println!("{}: undamped modes (shapes mass-normalized, u^T M u = I)", model.name);

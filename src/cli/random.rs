@@ -46,7 +46,7 @@ pub fn run(model: &Model, parameters: &[f64], s0: f64, as_json: bool) -> Result<
         println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
         return Ok(());
     }
-    if let Some(note) = args::linearization(model) {
+    if let Some(note) = args::linearization(model, "everything below", "`ridefmu simulate` runs the model itself") {
         println!("{note}");
     }
     println!("{}: white-noise force of level S0 = {s0} N^2 s/rad on every wheel (two-sided, uncorrelated), beta = {beta} s", model.name);

@@ -162,7 +162,7 @@ pub fn run(model: &Model, parameters: &[f64], road: &Road, as_json: bool) -> Res
         println!("{}", serde_json::to_string_pretty(&to_json(model, road, &metrics, method)).expect("JSON"));
         return Ok(());
     }
-    if let Some(note) = args::linearization(model) {
+    if let Some(note) = args::linearization(model, "everything below", "`ridefmu simulate` runs the model itself") {
         println!("{note}");
     }
     println!(
