@@ -68,9 +68,25 @@ fn a_nonlinear_model_packages_and_the_analyses_say_they_linearize_it() {
     assert!(stdout.starts_with("the steady state linearized about") && stdout.contains("the run tail is the model itself"), "{stdout}");
     let json: serde_json::Value = serde_json::from_slice(&run(&[&harmonic[..], &["--json"]].concat()).stdout).unwrap();
     assert_eq!(json["linearized"], true);
-    let sweep = run(&["sweep", "car.toml", "--road-class", "C", "--speed", "80km/h"]);
-    let stderr = String::from_utf8_lossy(&sweep.stderr);
-    assert!(!sweep.status.success());
+    let sweep = run(&[
+        "sweep",
+        "car.toml",
+        "--road-class",
+        "C",
+        "--speed",
+        "80km/h",
+        "--vary",
+        "suspension.damping.rebound=1000..4000",
+        "--grid",
+        "3",
+    ]);
+    let stdout = String::from_utf8_lossy(&sweep.stdout);
+    assert!(sweep.status.success(), "{}", String::from_utf8_lossy(&sweep.stderr));
+    assert!(stdout.starts_with("every design linearized about"), "{stdout}");
+    // compare runs control laws on the linear model's carpet: refused by name.
+    let compare = run(&["compare", "car.toml"]);
+    let stderr = String::from_utf8_lossy(&compare.stderr);
+    assert!(!compare.status.success());
     assert!(stderr.contains("element suspension is nonlinear") && stderr.contains("`ridefmu simulate` runs it"), "{stderr}");
     std::fs::remove_dir_all(&here).unwrap();
 }

@@ -66,7 +66,7 @@ pub struct SweepArgs {
 
 impl SweepArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.linear("sweep")?;
+        let chosen = self.model.chosen()?;
         let parameters = args::parameters(&chosen.model, &args::assignments(&chosen.model, &self.set)?, false)?;
         let road = self.road.road()?;
         let (x, y) = args::point("--seat", &self.seat)?;
@@ -203,6 +203,9 @@ pub fn run(model: &Model, base: &[f64], road: &Road, options: &Options) -> Resul
     let mut on_front = vec![false; outcomes.len()];
     front.iter().for_each(|&i| on_front[i] = true);
 
+    if let Some(note) = args::linearization(model, "every design", "`ridefmu simulate` runs the model itself") {
+        println!("{note}");
+    }
     println!(
         "{} designs of {} in {elapsed:.2} s ({:.0} designs/s on {} threads), RMS over {}",
         outcomes.len(),
@@ -333,6 +336,7 @@ fn write_json(
         .collect();
     let document = json!({
         "model": model.name,
+        "linearized": !model.is_linear(),
         "road_class": road.class.to_ascii_uppercase(),
         "speed": road.speed,
         "band": road.band(),
