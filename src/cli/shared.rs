@@ -24,11 +24,6 @@ impl ModelArgs {
     pub fn chosen(&self) -> Result<Chosen> {
         args::model(self.model.as_deref(), self.model_file.as_deref())
     }
-
-    /// [`ModelArgs::chosen`] for an analysis of the linear model (see [`args::linear_only`]).
-    pub fn linear(&self, command: &str) -> Result<Chosen> {
-        args::linear_only(self.chosen()?, command)
-    }
 }
 
 /// The vehicle speed; a command gives it a default with
