@@ -12,6 +12,7 @@ import subprocess
 import fmpy
 import numpy as np
 import pytest
+from fmpy.fmi3 import FMU3Slave
 from scipy.integrate import solve_ivp
 
 import fmus
@@ -295,3 +296,35 @@ def test_a_table_out_of_order_at_run_time_is_refused_and_changes_nothing():
     fmu.terminate()
     fmu.freeInstance()
     twin.close()
+
+
+def test_the_fmi3_edition_steps_as_the_fmi2_one_and_refuses_the_same():
+    """FMI 3.0 Co-Simulation over the kerb: every output the FMI 2.0 edition's, bit for bit;
+    a table force out of order is fmi3Error there too (after which FMI 3.0 allows no step, so
+    that instance is a separate one)."""
+    packaged()
+    path = fmus.path3(MODEL)
+    md = fmus.description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+
+    def started(name):
+        fmu = FMU3Slave(guid=md.guid, unzipDirectory=fmus.unzipped(path),
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        fmu.instantiate()
+        fmu.enterInitializationMode(startTime=0.0)
+        fmu.exitInitializationMode()
+        return fmu
+
+    refusing = started("refusing")
+    with pytest.raises(fmpy.fmi1.FMICallException):
+        refusing.setFloat64([vr["suspension.damping.force[2]"]], [-1600.0])
+    refusing.freeInstance()
+    fmu3 = started("fmi3")
+    h, rows3 = 0.01, []
+    for k in range(round(END / h)):
+        fmu3.setFloat64([vr["road.z"]], [road_at(k * h + 1e-12)])
+        fmu3.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        rows3.append(fmu3.getFloat64([vr[n] for n in NAMES]))
+    fmu3.terminate()
+    fmu3.freeInstance()
+    assert rows3 == [r[1] for r in co_simulation(h)]
