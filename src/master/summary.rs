@@ -63,8 +63,8 @@ impl Weighting {
     }
 }
 
-/// A contact a nonlinear element makes and breaks: a lift-off tire's with the road (counted when
-/// it lifts off), a bump stop's (counted when it engages).
+/// A contact an element makes or breaks: a linear tire pulling on the road, a lift-off tire
+/// leaving it, a bump stop engaging; counted when it begins.
 struct Contact {
     /// Position in `Summary::outputs` of the element's force.
     force: usize,
@@ -79,6 +79,9 @@ struct Contact {
 
 #[derive(Clone, Copy, PartialEq)]
 enum ContactKind {
+    /// `source` is a linear tire's force: active when its dynamic load takes away more than
+    /// the static load.
+    Tension { load: f64 },
     /// `source` is `<tire>.contact`: active when 0.
     LiftOff,
     /// `source` is `<stop>.force`: active when positive.
@@ -93,9 +96,6 @@ pub struct Summary {
     weighting: Weighting,
     /// `(output index, name, moments)` of suspension deflections and tire forces.
     outputs: Vec<(usize, String, Moments)>,
-    /// Static load and lift-off events of each linear tire's force, by position in `outputs`:
-    /// when a linear tire would pull on the road.
-    liftoff: Vec<(usize, f64, usize, bool)>,
     contacts: Vec<Contact>,
     h: f64,
     body_index: usize,
@@ -106,7 +106,7 @@ impl Summary {
         let index = |name: &str| names.iter().position(|n| n == name);
         let body_index = index("body.a").ok_or_else(|| Error::Invalid(format!("{} has no body.a output", model.name)))?;
         let loads = static_loads(model, parameters);
-        let (mut outputs, mut liftoff, mut contacts) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut outputs, mut contacts) = (Vec::new(), Vec::new());
         for output in &model.outputs {
             let source = index(&output.name).expect("every output is read");
             match output.quantity {
@@ -115,15 +115,11 @@ impl Summary {
                     let element = &model.elements[e];
                     let (kind, source) = match (element.kind, element.liftoff) {
                         (ElementKind::BumpStop, _) => (ContactKind::BumpStop, source),
-                        (_, Some(_)) => {
-                            let flag = index(&format!("{}.contact", element.name)).expect("a lift-off tire has a contact output");
-                            (ContactKind::LiftOff, flag)
-                        }
+                        // The model gives every lift-off tire its contact output.
+                        (_, Some(_)) => (ContactKind::LiftOff, index(&format!("{}.contact", element.name)).expect("every output is read")),
                         (_, None) => {
                             let load = loads.iter().find(|(i, _)| *i == e).map_or(f64::INFINITY, |l| l.1);
-                            liftoff.push((outputs.len(), load, 0, false));
-                            outputs.push((source, output.name.clone(), Moments::default()));
-                            continue;
+                            (ContactKind::Tension { load }, source)
                         }
                     };
                     contacts.push(Contact { force: outputs.len(), source, kind, events: 0, time: 0.0, active: false });
@@ -138,7 +134,6 @@ impl Summary {
             fourth_power: 0.0,
             weighting: Weighting::new(h),
             outputs,
-            liftoff,
             contacts,
             h,
             body_index,
@@ -158,17 +153,10 @@ impl Summary {
         for (index, _, moments) in &mut self.outputs {
             moments.add(y[*index]);
         }
-        for (k, load, events, lifted) in &mut self.liftoff {
-            // Lift-off: the dynamic load takes away more than the static load.
-            let off = y[self.outputs[*k].0] < -*load;
-            if off && !*lifted {
-                *events += 1;
-            }
-            *lifted = off;
-        }
         for c in &mut self.contacts {
             let y = y[c.source];
             let active = match c.kind {
+                ContactKind::Tension { load } => y < -load,
                 ContactKind::LiftOff => y == 0.0,
                 ContactKind::BumpStop => y > 0.0,
             };
@@ -191,17 +179,19 @@ impl Summary {
             let mut entry = Map::new();
             entry.insert("rms".into(), moments.rms().into());
             entry.insert("peak".into(), moments.peak.into());
-            if let Some((_, load, events, _)) = self.liftoff.iter().find(|l| l.0 == k) {
-                entry.insert("static_load".into(), (*load).into());
-                entry.insert("liftoff_count".into(), (*events).into());
-            }
             if let Some(c) = self.contacts.iter().find(|c| c.force == k) {
                 let (count, time) = match c.kind {
-                    ContactKind::LiftOff => ("liftoff_count", "airborne_time"),
-                    ContactKind::BumpStop => ("contact_count", "contact_time"),
+                    ContactKind::Tension { load } => {
+                        entry.insert("static_load".into(), load.into());
+                        ("liftoff_count", None)
+                    }
+                    ContactKind::LiftOff => ("liftoff_count", Some("airborne_time")),
+                    ContactKind::BumpStop => ("contact_count", Some("contact_time")),
                 };
                 entry.insert(count.into(), c.events.into());
-                entry.insert(time.into(), c.time.into());
+                if let Some(time) = time {
+                    entry.insert(time.into(), c.time.into());
+                }
             }
             map.insert(name.clone(), Value::Object(entry));
         }
@@ -222,11 +212,11 @@ impl Summary {
             sci(self.fourth_power.powf(0.25), 4)
         );
         for (k, (_, name, m)) in self.outputs.iter().enumerate() {
-            let contact = self.contacts.iter().find(|c| c.force == k).map(|c| match c.kind {
+            let events = self.contacts.iter().find(|c| c.force == k).map_or(String::new(), |c| match c.kind {
+                ContactKind::Tension { .. } => c.events.to_string(),
                 ContactKind::LiftOff => format!("{} off, {} s", c.events, sci(c.time, 3)),
                 ContactKind::BumpStop => format!("{} hits, {} s", c.events, sci(c.time, 3)),
             });
-            let events = self.liftoff.iter().find(|l| l.0 == k).map(|l| l.2.to_string()).or(contact).unwrap_or_default();
             let _ = writeln!(s, "{:<30} {:>12} {:>12} {:>12} {:>12}", name, sci(m.rms(), 4), "", sci(m.peak, 4), events);
         }
         s

@@ -28,7 +28,7 @@ use crate::engine::{Discrete, LANES, panels_for};
 use crate::error::{Error, Result};
 use crate::model::{Curve, InputKind, Model, Quantity};
 use crate::si::Unit;
-use crate::simulator::{Known, Unknown};
+use crate::simulator::{Known, Unknown, partial_entry};
 
 /// The deepest halving: pieces of `h / 2^52` locate a crossing to the last bit of `h`.
 const DEEPEST: u32 = 52;
@@ -211,7 +211,7 @@ impl Piecewise {
                 for (k, b) in curve.into_iter().flat_map(|c| &c.breakpoints).enumerate() {
                     names.push((
                         format!("{element}.{part}.kink[{}]", k + 1),
-                        format!("{element}'s {argument} minus its {part} breakpoint {} ({b} {symbol} at the start values)", k + 1),
+                        format!("{element}'s {argument} minus its {part} breakpoint {} ({b} {symbol} at the default parameters)", k + 1),
                         unit,
                     ));
                 }
@@ -568,13 +568,9 @@ impl Piecewise {
     pub fn partial(&mut self, z: &[f64], unknown: Unknown, known: Known) -> Result<f64> {
         let region = self.region_at(&self.widened(z));
         let system = self.system(&region)?;
-        let n = self.states;
-        Ok(match (unknown, known) {
-            (Unknown::Output(o), Known::State(j)) => system.outputs[(o, j)],
-            (Unknown::Output(o), Known::Input(i)) => system.outputs[(o, n + i)],
-            (Unknown::Derivative(r), Known::State(j)) => system.a[(r, j)],
-            (Unknown::Derivative(r), Known::Input(i)) => system.b[(r, i)],
-        })
+        let (n, m) = (self.states, self.inputs);
+        let matrices = [system.a.as_view(), system.b.columns(0, m), system.outputs.columns(0, n), system.outputs.columns(n, m)];
+        Ok(partial_entry(unknown, known, matrices))
     }
 
     /// Re-derives the region from `z = [x, u]` where `z` is not in it (after the state or the

@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use nalgebra::DVector;
+use nalgebra::{DMatrixView, DVector};
 
 use crate::assembly::{Mechanics, Modes, StateSpace};
 use crate::engine::{Discrete, LANES, Layout, Panels, Product, StepCache, panels_for};
@@ -93,6 +93,16 @@ pub enum Known {
 pub enum Unknown {
     Output(usize),
     Derivative(usize),
+}
+
+/// `∂unknown/∂known` from a state space's `[A, B, C, D]`.
+pub(crate) fn partial_entry(unknown: Unknown, known: Known, [a, b, c, d]: [DMatrixView<f64>; 4]) -> f64 {
+    match (unknown, known) {
+        (Unknown::Output(o), Known::State(j)) => c[(o, j)],
+        (Unknown::Output(o), Known::Input(i)) => d[(o, i)],
+        (Unknown::Derivative(r), Known::State(j)) => a[(r, j)],
+        (Unknown::Derivative(r), Known::Input(i)) => b[(r, i)],
+    }
 }
 
 /// Everything that makes up a run, as saved and restored by FMU states.
@@ -343,17 +353,7 @@ impl Simulator {
             return p.partial(&self.cells[..self.layout.len()], unknown, known).unwrap_or(f64::NAN);
         }
         let ss = self.state_space();
-        match (unknown, known) {
-            (Unknown::Output(o), Known::State(j)) => ss.c[(o, j)],
-            (Unknown::Output(o), Known::Input(i)) => ss.d[(o, i)],
-            (Unknown::Derivative(r), Known::State(j)) => ss.a[(r, j)],
-            (Unknown::Derivative(r), Known::Input(i)) => ss.b[(r, i)],
-        }
-    }
-
-    /// Each event indicator's name, description and unit (none for a linear model).
-    pub fn indicator_names(&self) -> Vec<(String, String, crate::si::Unit)> {
-        self.piecewise.as_ref().map_or_else(Vec::new, |p| p.indicator_names())
+        partial_entry(unknown, known, [ss.a.as_view(), ss.b.as_view(), ss.c.as_view(), ss.d.as_view()])
     }
 
     /// The `order`-th time derivative of output `i` now, with the inputs moving at their set

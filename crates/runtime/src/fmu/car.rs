@@ -7,6 +7,7 @@ use super::state::{Reader, Writer};
 use super::{Capabilities, Known, NONE, Role, Start, Table, Type, Unit, Unknown, Usage, Variable};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::{Bound, Model, Quantity};
+use ridefmu_core::piecewise::Piecewise;
 use ridefmu_core::si::Unit as SiUnit;
 use ridefmu_core::simulator::{Simulator, Snapshot};
 
@@ -135,7 +136,8 @@ fn derivatives(model: &Model, vars: &[Variable]) -> Vec<Variable> {
 /// A nonlinear model's event indicators: local variables, so that FMI 3.0's ModelStructure
 /// can name them.
 fn event_indicators(model: &Arc<Model>) -> Vec<Variable> {
-    let names = Simulator::new(model.clone()).indicator_names();
+    let piecewise = Piecewise::new(model, &model.defaults());
+    let names = piecewise.map_or_else(Vec::new, |p| p.indicator_names());
     names
         .into_iter()
         .enumerate()
