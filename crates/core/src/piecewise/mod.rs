@@ -28,7 +28,7 @@ use crate::error::{Error, Result};
 use crate::model::{Curve, Model};
 use crate::si::Unit;
 use crate::simulator::{Known, Unknown, partial_entry};
-use regions::{Law, Part, System, argument_rows};
+use regions::{Law, Part, System, Terms, argument_rows};
 
 mod regions;
 
@@ -47,6 +47,10 @@ const MOST_CROSSINGS: usize = 10_000;
 const MOST_REGIONS: usize = 256;
 /// Discretizations kept (pieces of every region and step size); beyond, all are made afresh.
 const MOST_PIECES_KEPT: usize = 4096;
+/// Pieces below the top level with `ν δ` up to this go by the trajectory's Taylor series
+/// ([`System::advance_by_series`]): its terms shrink at least fourfold each, so a dozen reach
+/// the last bit, and they cancel by at most `e^{1/4} / e^{-1/4}`.
+const SERIES_BOUND: f64 = 0.25;
 
 /// The present region's system and its whole-step piece for the most recent step size.
 #[derive(Clone, Debug)]
@@ -67,14 +71,26 @@ enum Verdict {
     Unresolved,
 }
 
-/// A step size's discretization in one region.
-#[derive(Clone, Debug)]
-struct Piece {
-    discrete: Discrete,
+/// What the bound of the module's documentation needs of a piece of size `δ`.
+#[derive(Clone, Copy, Debug)]
+struct Bound {
     /// `e^{ν δ} - 1` with a margin for its roundoff.
     growth: f64,
     /// `δ² / 2`.
     half_square: f64,
+}
+
+impl Bound {
+    fn of(system: &System, delta: f64) -> Bound {
+        Bound { growth: (system.nu * delta).exp_m1() * (1.0 + 1e-9), half_square: 0.5 * delta * delta }
+    }
+}
+
+/// A step size's discretization in one region.
+#[derive(Clone, Debug)]
+struct Piece {
+    discrete: Discrete,
+    bound: Bound,
     /// Per row of the system's `boundaries`: `r_i` such that `min(s_i(0), s_i(δ)) ≥ r_i
     /// ‖D⁻¹ ẍ(0)‖` proves that `s_i` stays at or above zero over the piece: the bound of the
     /// module's documentation with `|w·ẍ(0)| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖`, coarser than the full one
@@ -112,6 +128,7 @@ pub struct Piecewise {
     /// `start` at the start of a step.
     at_start: Vec<[f64; LANES]>,
     scratch: Vec<[f64; LANES]>,
+    terms: Terms,
 }
 
 impl Piecewise {
@@ -169,6 +186,7 @@ impl Piecewise {
             slopes: vec![0.0; m + 1],
             at_start: vec![[0.0; LANES]; panels_for(n) + panels_for(most_switches)],
             scratch: vec![[0.0; LANES]; panels_for(n)],
+            terms: Terms::new(n),
         };
         piecewise.w[n + m] = 1.0;
         piecewise.region = piecewise.region_at(&piecewise.w.clone());
@@ -371,18 +389,26 @@ impl Piecewise {
                     "a step of {h} s needs more than {MOST_PIECES} pieces: the trajectory runs along a breakpoint"
                 )));
             }
-            let piece = self.piece(&system, h, level)?;
+            let delta = piece_size(h, level);
             self.next.copy_from_slice(&self.w);
-            if !piece.discrete.advance(&mut self.next, sloped.then_some(&self.slopes), &mut self.scratch, None) {
+            // Short pieces go by the trajectory's series: a region entered at a crossing
+            // needs pieces of every level down to the deepest, and their exponentials would
+            // cost far more than the few products each series takes.
+            let (advanced, bound) = if level > 0 && system.nu * delta <= SERIES_BOUND {
+                (system.advance_by_series(&mut self.next, delta, sloped, &mut self.terms), Bound::of(&system, delta))
+            } else {
+                let piece = self.piece(&system, h, level)?;
+                (piece.discrete.advance(&mut self.next, sloped.then_some(&self.slopes), &mut self.scratch, None), piece.bound)
+            };
+            if !advanced {
                 return Err(Error::Step(format!("the state after a step of {h} s is not finite")));
             }
             if sloped {
-                let delta = piece_size(h, level);
                 for i in 0..m {
                     self.next[n + i] = self.w[n + i] + self.slopes[i] * delta;
                 }
             }
-            let verdict = self.verdict(&system, &piece);
+            let verdict = self.verdict(&system, bound);
             if verdict == Verdict::Halve && level < DEEPEST {
                 pending.push(level + 1);
                 pending.push(level + 1);
@@ -424,7 +450,7 @@ impl Piecewise {
     /// `next` (`Proved`), or else whether halving the piece can tell more: not where the piece
     /// changes every failing switching function by no more than its roundoff (the state barely
     /// moves over so short a time).
-    fn verdict(&mut self, system: &System, piece: &Piece) -> Verdict {
+    fn verdict(&mut self, system: &System, bound: Bound) -> Verdict {
         if system.switches.is_empty() {
             return Verdict::Proved;
         }
@@ -441,7 +467,7 @@ impl Piecewise {
             let (s0, s1) = (start.max(0.0) + noise, end + noise);
             // |s''(0)| (with the roundoff of its sum) and how far s'' can move from it.
             let now = dot(&s.scaled, second).abs() + ROUNDOFF * magnitude(&s.scaled, second);
-            let k = (now + s.weight * piece.growth * jerk) * piece.half_square;
+            let k = (now + s.weight * bound.growth * jerk) * bound.half_square;
             // The chord minus k p (1 - p) over p in [0, 1]: its least value (with k = 0, s is
             // its chord).
             let p = (s0 - s1 + k) / (2.0 * k);
@@ -468,14 +494,13 @@ impl Piecewise {
         // A whole step computes the outputs with its last product.
         let rows = if level == 0 { system.ends.rows() } else { 0 };
         let discrete = Discrete::try_new(&system.a, &system.b, delta, rows)?;
-        let growth = (system.nu * delta).exp_m1() * (1.0 + 1e-9);
-        let half_square = 0.5 * delta * delta;
+        let bound = Bound::of(system, delta);
         // `|s''| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖ (1 + growth)` (with its roundoff), and the chord's least
         // value less `|s''| δ² / 8`.
-        let coarse = (1.0 + growth) * (1.0 + 4.0 * ROUNDOFF) * half_square / 4.0;
+        let coarse = (1.0 + bound.growth) * (1.0 + 4.0 * ROUNDOFF) * bound.half_square / 4.0;
         let weights = system.switches.iter().map(|s| s.weight).chain(std::iter::repeat(0.0));
         let reach = weights.take(self.most_switches).map(|weight| weight * coarse).collect();
-        let piece = Arc::new(Piece { discrete, growth, half_square, reach });
+        let piece = Arc::new(Piece { discrete, bound, reach });
         if self.pieces.len() == MOST_PIECES_KEPT {
             self.pieces.clear();
         }

@@ -68,6 +68,79 @@ pub(super) struct System {
     pub(super) nu: f64,
 }
 
+/// The work space of [`System::advance_by_series`].
+#[derive(Clone, Debug)]
+pub(super) struct Terms {
+    term: Vec<f64>,
+    next: Vec<f64>,
+    change: Vec<f64>,
+}
+
+impl Terms {
+    pub(super) fn new(states: usize) -> Terms {
+        Terms { term: vec![0.0; states], next: vec![0.0; states], change: vec![0.0; states] }
+    }
+}
+
+/// Most terms [`System::advance_by_series`] sums: `(1/4)^k / k!` is below `1e-40` by then,
+/// so only an entry that cancels to about zero could still be moving.
+const MOST_TERMS: usize = 40;
+
+impl System {
+    /// Advances the state in `w = [x, u, 1, u̇]` by `delta` along the exact trajectory (the
+    /// inputs sloped by `u̇` if `sloped`, else held), by its Taylor series: `x(δ) = x + Σ_k
+    /// δᵏ/k! x⁽ᵏ⁾` with `x' = A x + B̃ [u; 1]`, `x'' = A x' + B u̇` and `x⁽ᵏ⁾ = A x⁽ᵏ⁻¹⁾`
+    /// beyond. For `ν δ` up to [`super::SERIES_BOUND`]. The change is summed apart from `x`, so
+    /// it keeps its own relative accuracy, and the sum stops when two terms in a row change no
+    /// entry of `x(δ)`. Whether the new state is finite (else `w` is unchanged).
+    pub(super) fn advance_by_series(&self, w: &mut [f64], delta: f64, sloped: bool, terms: &mut Terms) -> bool {
+        let n = self.a.nrows();
+        let m = self.b.ncols() - 1;
+        let Terms { term, next, change } = terms;
+        let (x, rest) = w.split_at_mut(n);
+        multiply(&self.a, x, term, false);
+        multiply(&self.b, &rest[..=m], term, true);
+        term.iter_mut().for_each(|t| *t *= delta);
+        change.copy_from_slice(term);
+        let mut quiet = 0;
+        for k in 2..=MOST_TERMS {
+            multiply(&self.a, term, next, false);
+            if k == 2 && sloped {
+                for (j, column) in self.b.column_iter().take(m).enumerate() {
+                    let rate = delta * rest[m + 1 + j];
+                    next.iter_mut().zip(column.iter()).for_each(|(v, b)| *v += b * rate);
+                }
+            }
+            let factor = delta / k as f64;
+            let mut negligible = true;
+            for i in 0..n {
+                term[i] = next[i] * factor;
+                negligible &= term[i].abs() <= f64::EPSILON / 4.0 * (x[i] + change[i]).abs();
+                change[i] += term[i];
+            }
+            quiet = if negligible { quiet + 1 } else { 0 };
+            if quiet == 2 {
+                break;
+            }
+        }
+        if !change.iter().zip(x.iter()).all(|(c, x)| (x + c).is_finite()) {
+            return false;
+        }
+        x.iter_mut().zip(change.iter()).for_each(|(x, c)| *x += c);
+        true
+    }
+}
+
+/// `out = M v` (or `out += M v` with `add`), `M` with as many columns as `v` has entries.
+fn multiply(matrix: &DMatrix<f64>, v: &[f64], out: &mut [f64], add: bool) {
+    if !add {
+        out.fill(0.0);
+    }
+    for (column, x) in matrix.column_iter().zip(v) {
+        out.iter_mut().zip(column.iter()).for_each(|(o, a)| *o += a * x);
+    }
+}
+
 impl Piecewise {
     /// The region that `w` lies in (at a boundary, the one above it: both give the same forces).
     pub(super) fn region_at(&self, w: &[f64]) -> Region {
