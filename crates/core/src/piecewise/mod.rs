@@ -20,7 +20,7 @@
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 
 use crate::assembly::element_values;
 use crate::engine::{Discrete, LANES, panels_for};
@@ -28,7 +28,7 @@ use crate::error::{Error, Result};
 use crate::model::{Curve, Model};
 use crate::si::Unit;
 use crate::simulator::{Known, Unknown, partial_entry};
-use regions::{Law, Part, System, Terms, argument_rows};
+use regions::{Law, Part, Switch, System, Terms, argument_rows, carried};
 
 mod regions;
 
@@ -86,11 +86,25 @@ impl Bound {
     }
 }
 
+/// What a piece's roundoff in the state can move a switching function by.
+#[derive(Clone, Copy, Debug)]
+enum Carry<'a> {
+    /// A discretization's, per switch ([`Piece::carry`]).
+    Rows(&'a [Vec<f64>]),
+    /// The series' over a piece of length `delta`, whose terms sum to at most `factor` times
+    /// the first ([`Switch::drift`]).
+    Series { delta: f64, factor: f64 },
+}
+
 /// A step size's discretization in one region.
 #[derive(Clone, Debug)]
 struct Piece {
     discrete: Discrete,
     bound: Bound,
+    /// Per switch of the system: `|w|ᵀ |[Φ Γ S]|` over `[x, u, 1, u̇]` for the state part `w`
+    /// of its row, what the piece's roundoff in the state can move it by (see
+    /// [`Piecewise::verdict`]).
+    carry: Vec<Vec<f64>>,
     /// Per row of the system's `boundaries`: `r_i` such that `min(s_i(0), s_i(δ)) ≥ r_i
     /// ‖D⁻¹ ẍ(0)‖` proves that `s_i` stays at or above zero over the piece: the bound of the
     /// module's documentation with `|w·ẍ(0)| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖`, coarser than the full one
@@ -394,11 +408,17 @@ impl Piecewise {
             // Short pieces go by the trajectory's series: a region entered at a crossing
             // needs pieces of every level down to the deepest, and their exponentials would
             // cost far more than the few products each series takes.
-            let (advanced, bound) = if level > 0 && system.nu * delta <= SERIES_BOUND {
-                (system.advance_by_series(&mut self.next, delta, sloped, &mut self.terms), Bound::of(&system, delta))
-            } else {
-                let piece = self.piece(&system, h, level)?;
-                (piece.discrete.advance(&mut self.next, sloped.then_some(&self.slopes), &mut self.scratch, None), piece.bound)
+            let piece = if level > 0 && system.nu * delta <= SERIES_BOUND { None } else { Some(self.piece(&system, h, level)?) };
+            let (advanced, bound, carry) = match &piece {
+                None => {
+                    let bound = Bound::of(&system, delta);
+                    let advanced = system.advance_by_series(&mut self.next, delta, sloped, &mut self.terms);
+                    (advanced, bound, Carry::Series { delta, factor: 1.0 + bound.growth })
+                }
+                Some(piece) => {
+                    let advanced = piece.discrete.advance(&mut self.next, sloped.then_some(&self.slopes), &mut self.scratch, None);
+                    (advanced, piece.bound, Carry::Rows(&piece.carry))
+                }
             };
             if !advanced {
                 return Err(Error::Step(format!("the state after a step of {h} s is not finite")));
@@ -408,7 +428,7 @@ impl Piecewise {
                     self.next[n + i] = self.w[n + i] + self.slopes[i] * delta;
                 }
             }
-            let verdict = self.verdict(&system, bound);
+            let verdict = self.verdict(&system, bound, carry);
             if verdict == Verdict::Halve && level < DEEPEST {
                 pending.push(level + 1);
                 pending.push(level + 1);
@@ -416,10 +436,12 @@ impl Piecewise {
             }
             if verdict != Verdict::Proved {
                 // As small a piece as tells anything: a switching function below zero at its
-                // end has crossed.
+                // end, by more than its roundoff, has crossed.
                 let mut region = self.region.clone();
                 let mut crossed = false;
-                for s in system.switches.iter().filter(|s| dot(&s.row, &self.next) < 0.0) {
+                let (w, next) = (&self.w, &self.next);
+                let below = |(i, s): &(usize, &Switch)| dot(&s.row, next) < -self.noise(s, *i, carry, w, next);
+                for (_, s) in system.switches.iter().enumerate().filter(below) {
                     let slot = match s.part {
                         Part::Stiffness => 0,
                         Part::Damping => 1,
@@ -450,7 +472,7 @@ impl Piecewise {
     /// `next` (`Proved`), or else whether halving the piece can tell more: not where the piece
     /// changes every failing switching function by no more than its roundoff (the state barely
     /// moves over so short a time).
-    fn verdict(&mut self, system: &System, bound: Bound) -> Verdict {
+    fn verdict(&mut self, system: &System, bound: Bound, carry: Carry) -> Verdict {
         if system.switches.is_empty() {
             return Verdict::Proved;
         }
@@ -459,10 +481,10 @@ impl Piecewise {
         let second = &self.at_start.as_flattened()[..self.states];
         let jerk = second.iter().map(|x| x * x).sum::<f64>().sqrt();
         let mut verdict = Verdict::Proved;
-        for s in &system.switches {
+        for (i, s) in system.switches.iter().enumerate() {
             // Below the roundoff of s, its sign is noise: the regions on both sides give the
             // same forces there (the characteristics are continuous).
-            let noise = ROUNDOFF * (magnitude(&s.row, &self.w) + magnitude(&s.row, next));
+            let noise = self.noise(s, i, carry, &self.w, next);
             let (start, end) = (dot(&s.row, &self.w), dot(&s.row, next));
             let (s0, s1) = (start.max(0.0) + noise, end + noise);
             // |s''(0)| (with the roundoff of its sum) and how far s'' can move from it.
@@ -483,6 +505,22 @@ impl Piecewise {
         verdict
     }
 
+    /// The roundoff of switch `s` (the `i`-th of its system) at the ends `w` and `next` of a
+    /// piece: of its sums at both, and what the piece's roundoff in the state carries into it.
+    /// At rest away from zero, that last is most of it: the state's accelerations then cancel
+    /// to roundoff, so velocities at a damper's kink are roundoff, whose sign tells nothing.
+    fn noise(&self, s: &Switch, i: usize, carry: Carry, w: &[f64], next: &[f64]) -> f64 {
+        let carried = match carry {
+            Carry::Rows(rows) => magnitude(&rows[i], w),
+            Carry::Series { delta, factor } => {
+                let held = self.states + self.inputs + 1;
+                let (drift, slopes) = s.drift.split_at(held);
+                delta * factor * (magnitude(drift, &w[..held]) + delta * magnitude(slopes, &w[held..]))
+            }
+        };
+        ROUNDOFF * (magnitude(&s.row, w) + magnitude(&s.row, next) + carried)
+    }
+
     /// The discretization of piece `level` of step `h` in the present region, whose system is
     /// `system`, made on first use.
     fn piece(&mut self, system: &System, h: f64, level: u32) -> Result<Arc<Piece>> {
@@ -500,7 +538,14 @@ impl Piecewise {
         let coarse = (1.0 + bound.growth) * (1.0 + 4.0 * ROUNDOFF) * bound.half_square / 4.0;
         let weights = system.switches.iter().map(|s| s.weight).chain(std::iter::repeat(0.0));
         let reach = weights.take(self.most_switches).map(|weight| weight * coarse).collect();
-        let piece = Arc::new(Piece { discrete, bound, reach });
+        let (n, m) = (self.states, self.inputs);
+        let mut magnitudes = DMatrix::zeros(n, n + 2 * m + 1);
+        let (phi, gamma) = discrete.matrices();
+        magnitudes.columns_mut(0, n).copy_from(&phi.abs());
+        magnitudes.columns_mut(n, m + 1).copy_from(&gamma.abs());
+        magnitudes.columns_mut(n + m + 1, m).copy_from(&discrete.slope_matrix().columns(0, m).abs());
+        let carry = system.switches.iter().map(|s| carried(&s.row[..n], &magnitudes)).collect();
+        let piece = Arc::new(Piece { discrete, bound, carry, reach });
         if self.pieces.len() == MOST_PIECES_KEPT {
             self.pieces.clear();
         }

@@ -42,6 +42,10 @@ pub(super) struct Switch {
     pub(super) scaled: Vec<f64>,
     /// `‖D w‖` of the state part of `row`, for the bound of `s''`.
     pub(super) weight: f64,
+    /// `|w|ᵀ [|A|, |B̃|, |B|]` for the state part `w` of `row`, over `[x, u, 1, u̇]`: what a
+    /// short piece's roundoff in the state can move `s` by, per unit of its length (see
+    /// [`Piecewise::verdict`]).
+    pub(super) drift: Vec<f64>,
     pub(super) law: usize,
     pub(super) part: Part,
     pub(super) to: u16,
@@ -236,7 +240,14 @@ impl Piecewise {
         }
         let (balanced, scale) = balance(&ss.a);
         let nu = balanced.norm();
-        let switches = self.switches(region, &scale);
+        let mut switches = self.switches(region, &scale);
+        let mut magnitudes = DMatrix::zeros(n, n + 2 * m + 1);
+        magnitudes.columns_mut(0, n).copy_from(&ss.a.abs());
+        magnitudes.columns_mut(n, m + 1).copy_from(&b.abs());
+        magnitudes.columns_mut(n + m + 1, m).copy_from(&ss.b.abs());
+        for s in &mut switches {
+            s.drift = carried(&s.row[..n], &magnitudes);
+        }
         let mut boundaries = DMatrix::zeros(self.most_switches, n + m + 1);
         for (i, s) in switches.iter().enumerate() {
             boundaries.row_mut(i).copy_from_slice(&s.row);
@@ -264,7 +275,7 @@ impl Piecewise {
         let mut add = |row: Vec<f64>, law: usize, part: Part, to: u16| {
             let scaled: Vec<f64> = row[..self.states].iter().zip(scale).map(|(w, d)| w * d).collect();
             let weight = scaled.iter().map(|x| x * x).sum::<f64>().sqrt();
-            switches.push(Switch { weight, scaled, row, law, part, to });
+            switches.push(Switch { weight, scaled, row, law, part, to, drift: Vec::new() });
         };
         for (l, law) in self.laws.iter().enumerate() {
             let segments = [region[3 * l] as usize, region[3 * l + 1] as usize];
@@ -320,6 +331,13 @@ pub(super) fn argument_rows(model: &Model, k: usize, values: &ElementValues, n: 
         rate[n + model.input(InputKind::RoadVelocity(r))] = -1.0;
     }
     (extension, rate)
+}
+
+/// `|w|ᵀ |M|` for the state part `w` of a switch's row and a matrix `M` of as many rows: the
+/// most the rounding of `M v`, entry by entry relative to `|M| |v|`, moves the switching
+/// function.
+pub(super) fn carried(w: &[f64], magnitudes: &DMatrix<f64>) -> Vec<f64> {
+    magnitudes.column_iter().map(|column| column.iter().zip(w).map(|(m, w)| m * w.abs()).sum()).collect()
 }
 
 /// `top` over `bottom`, `bottom` from the panel after `top`'s last (zero rows between).
