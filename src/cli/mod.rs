@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod compare;
+pub mod frf;
 pub mod harmonic;
 pub mod modes;
 pub mod package;
@@ -42,6 +43,12 @@ pub enum Command {
     /// analytic steady state of every output.
     #[command(after_help = "Example:\n  ridefmu harmonic QuarterCar2DOF --wavelength 6 --speed 50km/h --plot run.svg")]
     Harmonic(harmonic::HarmonicArgs),
+    /// Frequency response G(iω) between named inputs and outputs (a road's name for its
+    /// profile): magnitude and phase over a logarithmic grid, as a table, CSV, JSON or SVG.
+    #[command(
+        after_help = "Example:\n  ridefmu frf QuarterCar2DOF --outputs body.a,tire.force --from 0.5 --to 25 --out frf.csv --plot frf.svg"
+    )]
+    Frf(frf::FrfArgs),
     /// Mean squares under white-noise wheel forces (thesis §3.3): modal-diagonal and exact.
     #[command(after_help = "Example:\n  ridefmu random HalfCar --set antiroll.stiffness=10000")]
     Random(random::RandomArgs),
@@ -83,6 +90,7 @@ impl Command {
             Command::ModelDescriptions(a) => a.run(),
             Command::Modes(a) => a.run(),
             Command::Harmonic(a) => a.run(),
+            Command::Frf(a) => a.run(),
             Command::Random(a) => a.run(),
             Command::Ride(a) => a.run(),
             Command::Sweep(a) => a.run(),

@@ -121,3 +121,62 @@ def test_half_car_tracks_coherent_or_not():
     assert coherent["body.rollAcc"]["rms"] < 1e-6 * independent["body.rollAcc"]["rms"]
     # Bounce sees both tracks: |H + H|^2 = 4 |H|^2 coherent against 2 |H|^2 independent.
     assert coherent["body.a"]["rms"] ** 2 == pytest.approx(2 * independent["body.a"]["rms"] ** 2, rel=1e-8)
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_frf_equals_the_transfer_function_from_numpy(model):
+    """`ridefmu frf` between every output and each road's profile (z with v = iω z) and each
+    actuator force, at random parameters, against `C (iω I - A)⁻¹ B u + D u` solved by numpy
+    from the oracle's own matrices: within what two backward-stable solves may differ by,
+    `4 n ε κ(iω I - A) (‖C_i‖₁ ‖x‖∞ + |D_i| |u|)` for each output `i` and input (a displacement
+    filtered to 1e-5 of the wheel's at 40 Hz carries the roundoff of the largest state);
+    magnitude and phase are those of the complex value."""
+    p = oracle.random_parameters(model, np.random.default_rng(8))
+    m = oracle.Model(model, p)
+    f = oracle.file(model)
+    inputs = [r for r, _, _ in f.roads] + [f"{e}.force" for e in f.actuated()]
+    out = cli.json_of("frf", *cli.model(model), "--inputs", ",".join(inputs), "--from", 0.2, "--to", 40, "--points", 60,
+                      *cli.sets(p))
+    assert out["inputs"] == inputs and out["linearized"] is False
+    A, B = m.state_space()
+    C, D = m.output_matrices(out["outputs"])
+    names = m.input_names
+    for k, hz in enumerate(out["frequencies_hz"]):
+        w = 2 * np.pi * hz
+        U = np.zeros((len(names), len(inputs)), complex)
+        for j, name in enumerate(inputs):
+            if name.endswith(".force"):
+                U[names.index(name), j] = 1.0
+            else:
+                U[names.index(f"{name}.z"), j], U[names.index(f"{name}.v"), j] = 1.0, 1j * w
+        shifted = 1j * w * np.eye(A.shape[0]) - A
+        X = np.linalg.solve(shifted, B @ U)
+        expected = C @ X + D @ U
+        got = np.array(out["real"][k]) + 1j * np.array(out["imag"][k])
+        size = np.abs(C).sum(axis=1, keepdims=True) * np.abs(X).max(axis=0, keepdims=True) + np.abs(D) @ np.abs(U)
+        bound = 4 * A.shape[0] * np.finfo(float).eps * np.linalg.cond(shifted) * size
+        assert np.all(np.abs(got - expected) <= bound), (hz, np.max(np.abs(got - expected) / bound))
+        np.testing.assert_allclose(out["magnitude"][k], np.abs(got), rtol=1e-15)
+        np.testing.assert_allclose(out["phase_deg"][k], np.degrees(np.angle(got)), atol=1e-12)
+    assert out["frequencies_hz"][0] == 0.2 and out["frequencies_hz"][-1] == 40
+
+
+def test_frf_says_what_is_wrong():
+    bad = [(["--inputs", "road.w"], "has no input road.w: its inputs are road.z, road.v"),
+           (["--outputs", "body.q"], "has no output body.q"),
+           (["--from", "0"], "must be finite and positive"),
+           (["--from", "5", "--to", "1"], "give --from ≤ --to")]
+    for args, message in bad:
+        done = cli.run("frf", "QuarterCar2DOF", *args)
+        assert done.returncode != 0 and message in done.stderr, (args, done.stderr)
+
+
+def test_frf_of_a_nonlinear_model_is_its_linearization_and_says_so():
+    """The nonlinear example's response is its linear twin's (the file of its slopes at 0) to
+    the last digit, and both its header and its JSON say it is a linearization."""
+    files = [cli.ROOT / "examples" / "models" / f"{n}.toml" for n in ("QuarterCarNonlinear", "QuarterCarLinearized")]
+    nonlinear, linear = (cli.json_of("frf", "--model", f, "--outputs", "body.a,suspension.deflection") for f in files)
+    assert nonlinear["linearized"] is True and linear["linearized"] is False
+    np.testing.assert_allclose(nonlinear["real"], linear["real"], rtol=1e-12, atol=0)
+    text = cli.run("frf", "--model", files[0]).stdout
+    assert text.startswith("the response below linearized about the static equilibrium")

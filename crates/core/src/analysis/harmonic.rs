@@ -24,21 +24,27 @@ pub struct Wheel {
 
 /// Complex amplitudes of every output per unit road amplitude.
 pub fn response(model: &Model, ss: &StateSpace, omega: f64, wheels: &[Wheel]) -> Result<Vec<Complex<f64>>> {
-    let n = ss.a.nrows();
     let mut u = DVector::<Complex<f64>>::zeros(ss.b.ncols());
     for (j, w) in wheels.iter().enumerate() {
         let z = Complex::from_polar(w.sign, -omega * w.delay);
         u[model.input(InputKind::RoadElevation(j))] = z;
         u[model.input(InputKind::RoadVelocity(j))] = z * Complex::new(0.0, omega);
     }
+    Ok(transfer(ss, omega, &[u])?.column(0).iter().copied().collect())
+}
+
+/// `G(iω) u` for each input vector `u` of `excitations` (a column of the result each, every
+/// output a row): one factorization of `iω I - A` for all of them.
+pub fn transfer(ss: &StateSpace, omega: f64, excitations: &[DVector<Complex<f64>>]) -> Result<DMatrix<Complex<f64>>> {
+    let n = ss.a.nrows();
+    let u = DMatrix::from_columns(excitations);
     let shifted: DMatrix<Complex<f64>> = DMatrix::from_fn(n, n, |i, j| Complex::new(-ss.a[(i, j)], if i == j { omega } else { 0.0 }));
     let bu = ss.b.map(|x| Complex::new(x, 0.0)) * &u;
     let x = shifted
         .lu()
         .solve(&bu)
         .ok_or_else(|| Error::NoSolution(format!("no steady state: {omega} rad/s is a natural frequency of the undamped model")))?;
-    let y = ss.c.map(|v| Complex::new(v, 0.0)) * x + ss.d.map(|v| Complex::new(v, 0.0)) * u;
-    Ok(y.iter().copied().collect())
+    Ok(ss.c.map(|v| Complex::new(v, 0.0)) * x + ss.d.map(|v| Complex::new(v, 0.0)) * u)
 }
 
 pub fn steady_state(model: &Model, ss: &StateSpace, omega: f64, amplitude: f64, wheels: &[Wheel]) -> Result<Vec<SteadyState>> {
