@@ -6,7 +6,11 @@
 //! down to pieces of `h / 2^52`, at whose end a switching function below zero is a crossing,
 //! located to double precision; the region then changes and the rest of the step goes on in the
 //! new one. No crossing is missed: an excursion that is not found lasts less than the smallest
-//! piece and reaches no deeper than its bound.
+//! piece and reaches no deeper than its bound. Pieces below the step's own that are short
+//! against the region's time scale go by the trajectory's Taylor series (see [`SERIES_BOUND`]),
+//! so that entering a region costs one exponential, not one per level. A switching function
+//! within its roundoff of zero, the state's carried from the piece included, is on the
+//! boundary: its sign there is not a crossing.
 //!
 //! The bound: along an exact trajectory with first-order-hold inputs, `ẍ(t) = e^{A t} ẍ(0)`
 //! (the inputs' second derivative is zero), so a switching function `s = w·x + v·u + s₀` has
