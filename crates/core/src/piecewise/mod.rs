@@ -7,7 +7,7 @@
 //! located to double precision; the region then changes and the rest of the step goes on in the
 //! new one. No crossing is missed: an excursion that is not found lasts less than the smallest
 //! piece and reaches no deeper than its bound. Pieces below the step's own that are short
-//! against the region's time scale go by the trajectory's Taylor series (see [`SERIES_BOUND`]),
+//! against the region's time scale go by the trajectory's Taylor series (see `SERIES_BOUND`),
 //! so that entering a region costs one exponential, not one per level. A switching function
 //! within its roundoff of zero, the state's carried from the piece included, is on the
 //! boundary: its sign there is not a crossing.
