@@ -42,3 +42,9 @@ pub fn sci(x: f64, digits: usize) -> String {
         None => s,
     }
 }
+
+/// Prints `value` as indented JSON on stdout, what every command's `--json` writes. A `Value`
+/// always serializes: its map keys are strings, and `json!` has made non-finite numbers null.
+pub fn print_json(value: &serde_json::Value) {
+    println!("{}", serde_json::to_string_pretty(value).expect("a serde_json::Value serializes"));
+}

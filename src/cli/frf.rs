@@ -7,12 +7,12 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use nalgebra::{Complex, DVector};
 use ridefmu::args;
-use ridefmu::output::{sci, write_atomically};
+use ridefmu::output::{print_json, sci, write_atomically};
 use ridefmu_core::analysis::harmonic::transfer;
 use ridefmu_core::assembly::StateSpace;
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::{InputKind, Model};
-use serde_json::json;
+use serde_json::{Value, json};
 
 use super::plot::{self, Series};
 use super::shared::{Common, ModelArgs};
@@ -104,7 +104,7 @@ impl FrfArgs {
         }
         let note = args::linearization(model, "the response below", "`ridefmu simulate` runs the model itself");
         if self.common.json {
-            print_json(model, &response);
+            print_json(&to_json(model, &response));
         } else {
             print_table(model, &response, note);
         }
@@ -204,11 +204,11 @@ fn draw(path: &Path, model: &Model, r: &Response) -> std::result::Result<(), Str
     plot::transmissibility(path, &format!("{}: frequency response", model.name), "frequency (Hz)", &series, &[])
 }
 
-fn print_json(model: &Model, r: &Response) {
+fn to_json(model: &Model, r: &Response) -> Value {
     let part = |f: fn(Complex<f64>) -> f64| -> Vec<Vec<Vec<f64>>> {
         r.values.iter().map(|rows| rows.iter().map(|row| row.iter().map(|g| f(*g)).collect()).collect()).collect()
     };
-    let out = json!({
+    json!({
         "model": model.name,
         "linearized": !model.is_linear(),
         "frequencies_hz": r.frequencies,
@@ -218,8 +218,7 @@ fn print_json(model: &Model, r: &Response) {
         "imag": part(|g| g.im),
         "magnitude": part(|g| g.norm()),
         "phase_deg": part(degrees),
-    });
-    println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
+    })
 }
 
 /// Each pair's peak magnitude and its frequency: the table a terminal can show.

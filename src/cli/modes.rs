@@ -2,6 +2,7 @@
 
 use clap::Args;
 use ridefmu::args;
+use ridefmu::output::print_json;
 use ridefmu_core::assembly::{Mechanics, Modes};
 use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;
@@ -39,7 +40,7 @@ pub fn run(model: &Model, parameters: &[f64], as_json: bool) -> Result<()> {
             "shapes": shapes,
             "coordinates": coordinates,
         });
-        println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
+        print_json(&out);
         return Ok(());
     }
     if let Some(note) = args::linearization(model, "everything below", "`ridefmu simulate` runs the model itself") {

@@ -7,7 +7,7 @@ use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;
 use serde_json::{Map, json};
 
-use ridefmu::output::sci;
+use ridefmu::output::{print_json, sci};
 
 use super::shared::{Common, ModelArgs};
 
@@ -43,7 +43,7 @@ pub fn run(model: &Model, parameters: &[f64], s0: f64, as_json: bool) -> Result<
             coordinates.insert(r.coordinate.clone(), entry);
         }
         let out = json!({"model": model.name, "linearized": !model.is_linear(), "s0": s0, "beta": beta, "coordinates": coordinates});
-        println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
+        print_json(&out);
         return Ok(());
     }
     if let Some(note) = args::linearization(model, "everything below", "`ridefmu simulate` runs the model itself") {

@@ -4,7 +4,7 @@ use std::sync::Arc;
 
 use clap::Args;
 use ridefmu::args;
-use ridefmu::output::sci;
+use ridefmu::output::{print_json, sci};
 use ridefmu_core::analysis::equivalent::{self, Linearization};
 use ridefmu_core::analysis::ride::{self, Metric, RELATIVE_TOLERANCE, Ride, Rms};
 use ridefmu_core::analysis::weighting::comfort;
@@ -226,7 +226,7 @@ pub fn run(model: &Model, parameters: &[f64], road: &Road, equivalent: bool, as_
     let (metrics, method) = compute(model, parameters, road, linearization.as_ref())?;
     if as_json {
         let value = to_json(model, road, &metrics, method, linearization.as_ref());
-        println!("{}", serde_json::to_string_pretty(&value).expect("JSON"));
+        print_json(&value);
         return Ok(());
     }
     match &linearization {

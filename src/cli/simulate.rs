@@ -106,7 +106,7 @@ fn print_json(model: &Model, options: &master::Options, run: &master::Run) {
         "stopped": run.stopped,
         "summary": run.summary_json(),
     });
-    println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
+    ridefmu::output::print_json(&out);
 }
 
 fn print_table(model: &Model, options: &master::Options, run: &master::Run) {

@@ -14,10 +14,10 @@ import mpmath
 import numpy as np
 import pytest
 from fmpy.fmi3 import FMU3Slave
-from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 import fmus
+from event_located import integrate, table
 from cli import BINARY, ROOT
 
 MODEL = "QuarterCarNonlinear"
@@ -42,20 +42,13 @@ KERB, UP, DOWN, END = 0.10, 0.1, 1.0, 2.0
 STEP_SIZES = [1e-4, 1e-3, 0.01, 0.05]
 
 
-def table(points, x):
-    """The piecewise-linear curve through `points`, its end slopes continued."""
-    xs, fs = points
-    i = min(max(np.searchsorted(xs, x) - 1, 0), len(xs) - 2)
-    return fs[i] + (fs[i + 1] - fs[i]) / (xs[i + 1] - xs[i]) * (x - xs[i])
-
-
 def forces(y, road):
     """The element laws' f (each element exerts -f along its geometry): the suspension's
     (spring, damper, bump stop), the tire's, and the bump stop's alone."""
     z1, z2, v1, v2 = y
     e, rate = z1 - z2, v1 - v2
-    stop = table(STOP, e + CLEARANCE) if e < -CLEARANCE else 0.0
-    suspension = SPRING * e + table(DAMPER, rate) + stop
+    stop = table(*STOP, e + CLEARANCE) if e < -CLEARANCE else 0.0
+    suspension = SPRING * e + table(*DAMPER, rate) + stop
     tire = min(TIRE * (z2 - road), STATIC_LOAD)
     return suspension, tire, stop
 
@@ -81,26 +74,6 @@ def kinks(road):
     return events
 
 
-def integrate(road, t0, t1, y0, rtol):
-    """Dense pieces from t0 to t1, restarted at each kink: the first 1e-9 s of each piece
-    without event location, so that a kink it starts on (the one just passed, or the state at
-    rest on a breakpoint) does not stop it again at once."""
-    pieces, t, y = [], t0, np.array(y0, float)
-    tolerances = dict(method="DOP853", rtol=rtol, atol=rtol * 1e-3, dense_output=True)
-    while t < t1:
-        nudge = min(t + 1e-9, t1)
-        first = solve_ivp(rhs, (t, nudge), y, args=(road,), **tolerances)
-        pieces.append((t, nudge, first.sol))
-        t, y = nudge, first.y[:, -1]
-        if t >= t1:
-            break
-        done = solve_ivp(rhs, (t, t1), y, args=(road,), events=kinks(road), **tolerances)
-        assert done.success, done.message
-        pieces.append((t, done.t[-1], done.sol))
-        t, y = done.t[-1], done.y[:, -1]
-    return pieces
-
-
 def road_at(t):
     return KERB if UP <= t < DOWN else 0.0
 
@@ -115,7 +88,7 @@ def run_oracle(segments, rtol):
             # At rest on the flat: the static equilibrium, on the breakpoints at zero.
             pieces.append((t0, t1, lambda t: np.zeros(4), 0.0))
             continue
-        segment = integrate(road, t0, t1, y, rtol)
+        segment = integrate(rhs, kinks(road), road, t0, t1, y, rtol)
         pieces += [(a, b, sol, road) for a, b, sol in segment]
         y = segment[-1][2](t1)
     return pieces
@@ -270,7 +243,7 @@ def test_a_step_across_a_kink_is_the_40_digit_solution():
 def deepest(kerb):
     """The least suspension extension after the car drives from rest up a kerb of `kerb` m: at
     the first zero of the extension rate, a damper breakpoint, where the oracle stops."""
-    pieces = integrate(kerb, 0.0, 0.4, np.zeros(4), 1e-13)
+    pieces = integrate(rhs, kinks(kerb), kerb, 0.0, 0.4, np.zeros(4), 1e-13)
     return min(sol(b)[0] - sol(b)[1] for a, b, sol in pieces)
 
 

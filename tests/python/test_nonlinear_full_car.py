@@ -13,9 +13,9 @@ import tomllib
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
 
 import fmus
+from event_located import integrate, table
 import oracle
 from cli import BINARY, ROOT
 
@@ -30,12 +30,6 @@ DEFAULTS = FORMAT.defaults
 KERB, UP, DOWN, LAG, END = 0.10, 0.1, 0.8, 0.15, 1.5
 KERBED = {"front.left.road": 0.0, "rear.left.road": LAG}
 STEP_SIZES = [1e-4, 1e-3, 0.01, 0.05]
-
-
-def table(xs, fs, x):
-    """The piecewise-linear curve through (xs, fs), its end slopes continued."""
-    i = min(max(np.searchsorted(xs, x) - 1, 0), len(xs) - 2)
-    return fs[i] + (fs[i + 1] - fs[i]) / (xs[i + 1] - xs[i]) * (x - xs[i])
 
 
 def characteristic(value):
@@ -107,25 +101,6 @@ def kinks(road):
     return events
 
 
-def integrate(road, t0, t1, y0, rtol):
-    """Dense pieces from t0 to t1, restarted at each kink: the first 1e-9 s of each piece
-    without event location, so that the kink it starts on does not stop it again at once."""
-    pieces, t, y = [], t0, np.array(y0, float)
-    tolerances = dict(method="DOP853", rtol=rtol, atol=rtol * 1e-3, dense_output=True)
-    while t < t1:
-        nudge = min(t + 1e-9, t1)
-        first = solve_ivp(rhs, (t, nudge), y, args=(road,), **tolerances)
-        pieces.append((t, nudge, first.sol))
-        t, y = nudge, first.y[:, -1]
-        if t >= t1:
-            break
-        done = solve_ivp(rhs, (t, t1), y, args=(road,), events=kinks(road), **tolerances)
-        assert done.success, done.message
-        pieces.append((t, done.t[-1], done.sol))
-        t, y = done.t[-1], done.y[:, -1]
-    return pieces
-
-
 def road_at(t):
     """Each road's (elevation, velocity) at t; the ones not named stay flat."""
     return {r: (KERB if UP + lag <= t < DOWN + lag else 0.0, 0.0) for r, lag in KERBED.items()}
@@ -142,7 +117,7 @@ def run(rtol):
             # At rest on the flat: the static equilibrium, on the dampers' kinks at zero.
             pieces.append((t0, t1, lambda t: np.zeros(2 * N), road))
             continue
-        segment = integrate(road, t0, t1, y, rtol)
+        segment = integrate(rhs, kinks(road), road, t0, t1, y, rtol)
         pieces += [(a, b, sol, road) for a, b, sol in segment]
         y = segment[-1][2](t1)
     return pieces
