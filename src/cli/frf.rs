@@ -228,14 +228,16 @@ fn print_table(model: &Model, r: &Response, note: Option<String>) {
     }
     let (first, last) = (r.frequencies[0], r.frequencies[r.frequencies.len() - 1]);
     println!("{}: frequency response at {} frequencies from {first} to {last} Hz (--out for every value)", model.name, r.frequencies.len());
-    println!("{:<34} {:<22} {:>12} {:>10} {:>12} {:>12}", "output", "input", "peak |G|", "at Hz", "|G| first", "|G| last");
+    let widths = |names: &[String], least: usize| names.iter().map(String::len).max().unwrap_or(0).max(least);
+    let (wo, wi) = (widths(&r.outputs, 6), widths(&r.inputs, 5));
+    println!("{:<wo$} {:<wi$} {:>12} {:>10} {:>12} {:>12}", "output", "input", "peak |G|", "at Hz", "|G| first", "|G| last");
     for (o, output) in r.outputs.iter().enumerate() {
         for (i, input) in r.inputs.iter().enumerate() {
             let magnitudes: Vec<f64> = r.values.iter().map(|rows| rows[o][i].norm()).collect();
             let (k, peak) =
                 magnitudes.iter().enumerate().fold((0, f64::NEG_INFINITY), |best, (k, &m)| if m > best.1 { (k, m) } else { best });
             println!(
-                "{:<34} {:<22} {:>12} {:>10.4} {:>12} {:>12}",
+                "{:<wo$} {:<wi$} {:>12} {:>10.4} {:>12} {:>12}",
                 output,
                 input,
                 sci(peak, 4),
