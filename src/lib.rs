@@ -5,6 +5,7 @@
 //! controllers); [`args`] reads the values users type and [`output`] writes results.
 
 pub mod args;
+pub mod cli;
 pub mod documentation;
 pub mod loader;
 pub mod macho;
@@ -12,4 +13,5 @@ pub mod master;
 pub mod output;
 pub mod package;
 pub mod platform;
+pub mod shipped;
 pub mod ssp;

@@ -1,13 +1,11 @@
 //! `ridefmu`: builds the FMUs and reproduces and extends the thesis' analyses.
 
-mod cli;
-
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{CommandFactory, Parser};
 
-use cli::Cli;
+use ridefmu::cli::{self, Cli};
 
 fn main() -> ExitCode {
     restore_sigpipe();

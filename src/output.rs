@@ -43,8 +43,26 @@ pub fn sci(x: f64, digits: usize) -> String {
     }
 }
 
-/// Prints `value` as indented JSON on stdout, what every command's `--json` writes. A `Value`
-/// always serializes: its map keys are strings, and `json!` has made non-finite numbers null.
+/// Prints `value` as indented JSON on stdout, what every command's `--json` writes, or keeps it
+/// where [`capture`] runs the command. A `Value` always serializes: its map keys are strings,
+/// and `json!` has made non-finite numbers null.
 pub fn print_json(value: &serde_json::Value) {
-    println!("{}", serde_json::to_string_pretty(value).expect("a serde_json::Value serializes"));
+    let kept = CAPTURED.with_borrow_mut(|captured| captured.as_mut().map(|values| values.push(value.clone())).is_some());
+    if !kept {
+        println!("{}", serde_json::to_string_pretty(value).expect("a serde_json::Value serializes"));
+    }
+}
+
+thread_local! {
+    /// The values [`print_json`] keeps while [`capture`] runs.
+    static CAPTURED: std::cell::RefCell<Option<Vec<serde_json::Value>>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Runs `command` on this thread with what it would print as JSON kept instead: its result and
+/// the values, in order (the Python package's calls, which get the `--json` values themselves).
+pub fn capture<T>(command: impl FnOnce() -> T) -> (T, Vec<serde_json::Value>) {
+    let outer = CAPTURED.replace(Some(Vec::new()));
+    let result = command();
+    let values = CAPTURED.replace(outer).unwrap_or_default();
+    (result, values)
 }

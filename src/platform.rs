@@ -10,7 +10,8 @@
 //! no longer imports `bcryptprimitives.dll`, which wine 8 lacks.
 
 use ridefmu_core::error::{Error, Result};
-use std::path::PathBuf;
+use std::io::Read;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::macho;
@@ -231,6 +232,45 @@ pub fn install_tools(platforms: &[Platform]) -> Result<()> {
         )));
     }
     Ok(())
+}
+
+/// The largest runtime image read from a shipped FMU: a bound for a damaged archive (the
+/// library is under 5 MB).
+const MOST_IMAGE_BYTES: u64 = 64 << 20;
+
+/// A platform's library as the shipped FMUs in `folder` carry it: from the FMI 3.0 edition of
+/// the first of them by name (every unit carries the same library), which keeps each target's
+/// image apart. A Mac image already has its exports cut; [`Library::binaries`] renames it.
+pub fn shipped(platform: Platform, folder: &Path) -> Result<Library> {
+    let fmi3 = folder.join("fmi3");
+    let entries = std::fs::read_dir(&fmi3).map_err(|e| Error::io(&fmi3, e))?;
+    let mut fmus: Vec<PathBuf> =
+        entries.filter_map(|e| Some(e.ok()?.path())).filter(|p| p.extension().is_some_and(|x| x == "fmu")).collect();
+    fmus.sort();
+    let fmu = fmus.first().ok_or_else(|| Error::Invalid(format!("no shipped FMU in {}", fmi3.display())))?;
+    let file = std::fs::File::open(fmu).map_err(|e| Error::io(fmu, e))?;
+    let fail = |what: String| Error::Invalid(format!("{}: {what}", fmu.display()));
+    let mut archive = zip::ZipArchive::new(file).map_err(|e| fail(format!("not an FMU archive ({e})")))?;
+    let images = platform
+        .targets()
+        .iter()
+        .map(|target| {
+            let prefix = format!("binaries/{}/", fmi3_folder(target));
+            let name = archive
+                .file_names()
+                .filter_map(|n| n.ok().map(|n| n.to_string()))
+                .find(|n| n.starts_with(&prefix) && n.ends_with(&format!(".{}", platform.extension())))
+                .ok_or_else(|| fail(format!("no {prefix} binary")))?;
+            let entry = archive.by_name(&name).map_err(|e| fail(format!("{name}: {e}")))?;
+            if entry.size() > MOST_IMAGE_BYTES {
+                return Err(fail(format!("{name} is {} bytes, more than a runtime library has", entry.size())));
+            }
+            let mut image = Vec::with_capacity(entry.size() as usize);
+            entry.take(MOST_IMAGE_BYTES).read_to_end(&mut image).map_err(|e| fail(format!("{name}: {e}")))?;
+            Ok(image)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Library { platform, images })
 }
 
 /// Builds (or finds up to date) the library of one platform.

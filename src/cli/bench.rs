@@ -11,12 +11,13 @@ use std::process::Command;
 use std::sync::Arc;
 use std::time::Instant;
 
+use crate::args;
+use crate::loader::{Fmu, Functions, Instance};
+use crate::master;
+use crate::output::sci;
+use crate::shipped;
 use clap::Args;
 use nalgebra::{DMatrix, DVector};
-use ridefmu::args;
-use ridefmu::loader::{Fmu, Functions, Instance};
-use ridefmu::master;
-use ridefmu::output::sci;
 use ridefmu_core::analysis::harmonic::{Wheel, response};
 use ridefmu_core::assembly::StateSpace;
 use ridefmu_core::engine::Discrete;
@@ -35,8 +36,9 @@ use timing::{Stats, interleaved, time_per_iteration};
 
 #[derive(Args)]
 pub struct BenchArgs {
-    #[arg(long, default_value = "fmu")]
-    fmu_dir: PathBuf,
+    /// Folder with the packaged FMUs (default: ./fmu, else the FMUs shipped with ridefmu).
+    #[arg(long)]
+    fmu_dir: Option<PathBuf>,
     #[arg(long, default_value = "bench.json")]
     out: PathBuf,
     /// Python with fmpy, for the fmpy timings.
@@ -456,12 +458,22 @@ fn machine() -> Value {
 
 impl BenchArgs {
     pub fn run(self) -> Result<()> {
+        let this = BenchArgs { fmu_dir: Some(shipped::fmu_folder(self.fmu_dir.as_deref())?), ..self };
+        this.run_resolved()
+    }
+
+    /// The folder of packaged FMUs, once [`BenchArgs::run`] has resolved it.
+    fn fmus(&self) -> &Path {
+        self.fmu_dir.as_deref().unwrap_or(Path::new("fmu"))
+    }
+
+    fn run_resolved(self) -> Result<()> {
         let (repetitions, iterations) = if self.quick { (3, 2_000) } else { (self.repetitions, 200_000) };
         let machine = machine();
         println!("machine: {} ({} cores)", machine["cpu"].as_str().unwrap_or("unknown CPU"), machine["cores"]);
         let cycles = self.cycles(repetitions, iterations)?;
         let names: Vec<String> = self.models.iter().map(|f| Ok(args::model(None, Some(f))?.model.name.clone())).collect::<Result<_>>()?;
-        let nonlinear = nonlinear::section(&self.fmu_dir, &names, repetitions, iterations)?;
+        let nonlinear = nonlinear::section(self.fmus(), &names, repetitions, iterations)?;
         if self.cycle_only {
             return self.write(json!({"machine": machine, "repetitions": repetitions, "iterations": iterations, "cycles": cycles.rows, "nonlinear": nonlinear}));
         }
@@ -494,7 +506,7 @@ impl BenchArgs {
         }
         let mut cycles = Cycles::default();
         for name in names {
-            let path = self.fmu_dir.join(format!("{name}.fmu"));
+            let path = self.fmus().join(format!("{name}.fmu"));
             let fmu = Fmu::open(&path)?;
             // The model the FMU itself carries, so the floor has its matrices.
             let model = Arc::new(models::parse(RESOURCE_FILE, &fmu.resource(RESOURCE_FILE)?)?);
@@ -587,7 +599,7 @@ impl BenchArgs {
             let name = &model.name;
             let h = 1e-3;
             let duration = ((repetitions + 1) * iterations + 1) as f64 * h;
-            let mut options = master::Options::new("harmonic".into(), 50.0 / 3.6, duration, self.fmu_dir.clone());
+            let mut options = master::Options::new("harmonic".into(), 50.0 / 3.6, duration, self.fmus().to_path_buf());
             options.step = Some(h);
             let fmus = master::Fmus::open(model, &options)?;
             let mut run = master::Master::new(model, &fmus, &options)?;

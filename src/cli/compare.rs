@@ -7,10 +7,11 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use crate::args;
+use crate::master;
+use crate::output::{sci, write_atomically};
+use crate::shipped;
 use clap::Args;
-use ridefmu::args;
-use ridefmu::master;
-use ridefmu::output::{sci, write_atomically};
 use ridefmu_core::analysis::ride::{self, ISO_8608_BAND, Metric, Ride, Rms};
 use ridefmu_core::control::{self, Law};
 use ridefmu_core::error::{Error, Result};
@@ -36,9 +37,9 @@ pub struct CompareArgs {
     /// Draw the carpet (Wk body acceleration against tire load) as an SVG figure.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
-    /// Folder with the packaged FMUs.
-    #[arg(long, default_value = "fmu")]
-    fmu_dir: PathBuf,
+    /// Folder with the packaged FMUs (default: ./fmu, else the FMUs shipped with ridefmu).
+    #[arg(long)]
+    fmu_dir: Option<PathBuf>,
     /// Set a car parameter or a controller one as controller.NAME (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
@@ -55,7 +56,7 @@ impl CompareArgs {
             speed: self.speed.value()?,
             duration: args::positive("--duration", self.duration)?,
             sets: self.set,
-            fmu_dir: self.fmu_dir,
+            fmu_dir: shipped::fmu_folder(self.fmu_dir.as_deref())?,
             plot: self.plot,
             json: self.json,
         };

@@ -4,10 +4,10 @@
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 
+use crate::args;
+use crate::output::{print_json, sci, write_atomically};
 use clap::Args;
 use nalgebra::{Complex, DVector};
-use ridefmu::args;
-use ridefmu::output::{print_json, sci, write_atomically};
 use ridefmu_core::analysis::harmonic::transfer;
 use ridefmu_core::assembly::StateSpace;
 use ridefmu_core::error::{Error, Result};
@@ -41,6 +41,10 @@ pub struct FrfArgs {
     /// Frequencies, spaced logarithmically from --from to --to.
     #[arg(long, default_value_t = 300)]
     points: usize,
+    /// The frequencies themselves, Hz, comma-separated, instead of the grid of --from, --to and
+    /// --points.
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["from", "to", "points"])]
+    frequencies: Vec<f64>,
     /// Write magnitude and phase of every pair at every frequency to this CSV file.
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
@@ -84,7 +88,7 @@ impl FrfArgs {
         let chosen = self.model.chosen()?;
         let model = &chosen.model;
         let parameters = self.common.parameters(model)?;
-        let frequencies = grid(self.from, self.to, self.points)?;
+        let frequencies = if self.frequencies.is_empty() { grid(self.from, self.to, self.points)? } else { listed(self.frequencies)? };
         let (inputs, excitations) = excitations(model, &self.inputs)?;
         let outputs = outputs(model, &self.outputs)?;
         let ss = StateSpace::new(model, &parameters);
@@ -128,6 +132,17 @@ fn grid(from: f64, to: f64, points: usize) -> Result<Vec<f64>> {
     let ratio = (to / from).ln() / (points - 1) as f64;
     // The ends exactly as given.
     Ok((0..points).map(|k| if k + 1 == points { to } else { from * (ratio * k as f64).exp() }).collect())
+}
+
+/// Frequencies given one by one: finite, positive and at most [`MOST_POINTS`] of them.
+fn listed(frequencies: Vec<f64>) -> Result<Vec<f64>> {
+    if frequencies.len() > MOST_POINTS {
+        return Err(Error::Invalid(format!("--frequencies: {} frequencies, more than {MOST_POINTS}", frequencies.len())));
+    }
+    match frequencies.iter().find(|f| !(**f > 0.0 && f.is_finite())) {
+        Some(f) => Err(Error::Invalid(format!("--frequencies: {f} Hz is not a finite positive frequency"))),
+        None => Ok(frequencies),
+    }
 }
 
 /// The named inputs (every road's profile where none is named), with the names they go by.

@@ -9,8 +9,9 @@ use std::sync::Arc;
 
 use clap::Args;
 
+use crate::loader::{Fmu, Instance};
+use crate::shipped;
 use nalgebra::{Matrix3, Vector3};
-use ridefmu::loader::{Fmu, Instance};
 use ridefmu_core::analysis::harmonic::{SteadyState, Wheel, steady_state};
 use ridefmu_core::assembly::StateSpace;
 use ridefmu_core::error::{Error, Result};
@@ -18,9 +19,9 @@ use ridefmu_core::model::{InputKind, Model};
 use serde_json::{Map, json};
 
 use super::plot::{self, Panel, Series};
-use ridefmu::args;
-use ridefmu::master::existing_fmu;
-use ridefmu::output::{sci, write_atomically};
+use crate::args;
+use crate::master::existing_fmu;
+use crate::output::{sci, write_atomically};
 
 use super::package::PackagedForRun;
 use super::shared::{Common, ModelArgs, SpeedArg};
@@ -84,7 +85,7 @@ impl HarmonicArgs {
         let fmu = existing_fmu(match (self.fmu, &packaged) {
             (Some(path), _) => path,
             (None, Some(packaged)) => packaged.fmu.clone(),
-            (None, None) => Path::new("fmu").join(format!("{}.fmu", model.name)),
+            (None, None) => shipped::fmu_folder(None)?.join(format!("{}.fmu", model.name)),
         })?;
         let response = simulate(model, &fmu, &assignments, &excitation)?;
         if let Some(path) = self.plot {

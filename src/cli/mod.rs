@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod compare;
+pub mod describe;
 pub mod frf;
 pub mod harmonic;
 pub mod modes;
@@ -36,6 +37,10 @@ pub enum Command {
     /// (the committed copies live in modelDescription/, and a test fails when they are stale).
     #[command(after_help = "Example:\n  ridefmu model-descriptions --out modelDescription")]
     ModelDescriptions(package::ModelDescriptionsArgs),
+    /// A model's parameters (at the values --set gives), states, inputs and outputs with their
+    /// units, and its state space A, B, C, D (with --json).
+    #[command(after_help = "Example:\n  ridefmu describe QuarterCar2DOF --set suspension.damping=1500 --json")]
+    Describe(describe::DescribeArgs),
     /// Undamped natural frequencies, modal damping ratios and mass-normalized mode shapes.
     #[command(after_help = "Example:\n  ridefmu modes BicycleCar --set rear.suspension.stiffness=8000")]
     Modes(modes::ModesArgs),
@@ -88,6 +93,7 @@ impl Command {
         match self {
             Command::Package(a) => a.run(),
             Command::ModelDescriptions(a) => a.run(),
+            Command::Describe(a) => a.run(),
             Command::Modes(a) => a.run(),
             Command::Harmonic(a) => a.run(),
             Command::Frf(a) => a.run(),

@@ -1,8 +1,8 @@
 //! `ridefmu modes`: natural frequencies, modal damping and mass-normalized mode shapes.
 
+use crate::args;
+use crate::output::print_json;
 use clap::Args;
-use ridefmu::args;
-use ridefmu::output::print_json;
 use ridefmu_core::assembly::{Mechanics, Modes};
 use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;

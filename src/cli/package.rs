@@ -3,11 +3,12 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::args;
+use crate::package::package;
+use crate::platform::{self, Platform};
+use crate::shipped::{self, Runtime};
+use crate::ssp;
 use clap::Args;
-use ridefmu::args;
-use ridefmu::package::package;
-use ridefmu::platform::{self, Platform};
-use ridefmu::ssp;
 use ridefmu_core::assembly::{Mechanics, Modes};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::file;
@@ -115,16 +116,28 @@ pub fn package_units(out: &Path, files: &[PathBuf], names: &[String], platforms:
     Ok(())
 }
 
-/// The FMU library for each platform, built (and the cross tools installed) where missing.
+/// The FMU library for each platform: built (and the cross tools installed) where missing in a
+/// source tree, else taken from the shipped FMUs (see [`shipped::runtime`]).
 fn build_libraries(selected: &[Platform]) -> Result<Vec<platform::Library>> {
-    platform::install_tools(selected)?;
+    let runtime = shipped::runtime()?;
+    if runtime == Runtime::Build {
+        platform::install_tools(selected)?;
+    }
     let mut libraries = Vec::new();
     for &p in selected {
         // Progress on stderr: the commands that package for a run print their results on stdout.
         eprint!("{:<9} {:<42} ", p.folder(), p.targets().join(", "));
         let start = std::time::Instant::now();
-        libraries.push(platform::build(p)?);
-        eprintln!("{:>6.1} s", start.elapsed().as_secs_f64());
+        match &runtime {
+            Runtime::Build => {
+                libraries.push(platform::build(p)?);
+                eprintln!("{:>6.1} s", start.elapsed().as_secs_f64());
+            }
+            Runtime::Shipped(folder) => {
+                libraries.push(platform::shipped(p, folder)?);
+                eprintln!("{:>6.1} s  from the FMUs shipped in {}", start.elapsed().as_secs_f64(), folder.display());
+            }
+        }
     }
     Ok(libraries)
 }

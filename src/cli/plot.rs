@@ -5,8 +5,8 @@ use std::path::Path;
 use plotters::coord::combinators::IntoLogRange;
 use plotters::prelude::*;
 
-use ridefmu::master::Traces;
-use ridefmu::output::sci;
+use crate::master::Traces;
+use crate::output::sci;
 
 pub struct Series {
     pub label: String,

@@ -1,13 +1,13 @@
 //! `ridefmu random`: the thesis' §3.3 white-noise wheel forces, modal-diagonal and exact.
 
+use crate::args;
 use clap::Args;
-use ridefmu::args;
 use ridefmu_core::analysis::random::wheel_force_response;
 use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;
 use serde_json::{Map, json};
 
-use ridefmu::output::{print_json, sci};
+use crate::output::{print_json, sci};
 
 use super::shared::{Common, ModelArgs};
 

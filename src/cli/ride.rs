@@ -2,9 +2,9 @@
 
 use std::sync::Arc;
 
+use crate::args;
+use crate::output::{print_json, sci};
 use clap::Args;
-use ridefmu::args;
-use ridefmu::output::{print_json, sci};
 use ridefmu_core::analysis::equivalent::{self, Linearization};
 use ridefmu_core::analysis::ride::{self, Metric, RELATIVE_TOLERANCE, Ride, Rms};
 use ridefmu_core::analysis::weighting::comfort;

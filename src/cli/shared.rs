@@ -3,8 +3,8 @@
 
 use std::path::PathBuf;
 
+use crate::args::{self, Chosen};
 use clap::Args;
-use ridefmu::args::{self, Chosen};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::road::Tracks;
 

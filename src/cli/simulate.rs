@@ -1,13 +1,14 @@
-//! `ridefmu simulate`: a car on a road through the co-simulation master ([`ridefmu::master`]),
+//! `ridefmu simulate`: a car on a road through the co-simulation master ([`crate::master`]),
 //! with a CSV of every output written as it comes, a figure and a ride summary. Ctrl-C stops
 //! after the current step with everything so far written and summarized.
 
 use std::io::Write;
 use std::path::PathBuf;
 
+use crate::master;
+use crate::output::{sci, write_atomically};
+use crate::shipped;
 use clap::Args;
-use ridefmu::master;
-use ridefmu::output::{sci, write_atomically};
 use ridefmu_core::control::Law;
 use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;
@@ -48,9 +49,9 @@ pub struct SimulateArgs {
     /// Outputs to draw, road or car (comma-separated).
     #[arg(long, value_delimiter = ',', default_value = "front.left.z,body.z,body.a")]
     outputs: Vec<String>,
-    /// Folder with the packaged FMUs.
-    #[arg(long, default_value = "fmu")]
-    fmu_dir: PathBuf,
+    /// Folder with the packaged FMUs (default: ./fmu, else the FMUs shipped with ridefmu).
+    #[arg(long)]
+    fmu_dir: Option<PathBuf>,
     /// Print machine-readable JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -73,7 +74,7 @@ impl SimulateArgs {
             settle: self.settle,
             sets: self.set,
             outputs: self.outputs,
-            fmu_dir: self.fmu_dir,
+            fmu_dir: shipped::fmu_folder(self.fmu_dir.as_deref())?,
             car_fmu: packaged.as_ref().map(|p| p.fmu.clone()),
             controller,
             csv: self.out,
@@ -106,7 +107,7 @@ fn print_json(model: &Model, options: &master::Options, run: &master::Run) {
         "stopped": run.stopped,
         "summary": run.summary_json(),
     });
-    ridefmu::output::print_json(&out);
+    crate::output::print_json(&out);
 }
 
 fn print_table(model: &Model, options: &master::Options, run: &master::Run) {

@@ -5,8 +5,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use crate::args;
 use clap::Args;
-use ridefmu::args;
 use ridefmu_core::analysis::ride::{Metric, Rms, with_driver};
 use ridefmu_core::analysis::sweep::{self, Outcome, Sampling, Vary};
 use ridefmu_core::error::{Error, Result};
@@ -17,7 +17,7 @@ use super::plot;
 use super::ride::Road;
 use super::shared::{ModelArgs, RoadArgs};
 use super::table::{self, Cells, Column};
-use ridefmu::output::sci;
+use crate::output::sci;
 
 #[derive(Args)]
 pub struct SweepArgs {

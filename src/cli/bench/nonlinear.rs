@@ -6,7 +6,7 @@
 
 use std::sync::Arc;
 
-use ridefmu::loader::Fmu;
+use crate::loader::Fmu;
 use ridefmu_core::assembly::StateSpace;
 use ridefmu_core::error::Result;
 use ridefmu_core::model::Model;

@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 use std::path::Path;
 use std::sync::Arc;
 
-use ridefmu::output::sci;
+use crate::output::sci;
 use ridefmu_core::analysis::harmonic::response;
 use ridefmu_core::analysis::ride::{self, Rms};
 use ridefmu_core::analysis::weighting::comfort;

@@ -3,8 +3,8 @@
 use std::f64::consts::PI;
 use std::path::Path;
 
-use ridefmu::master::fmu_path;
-use ridefmu::output::sci;
+use crate::master::fmu_path;
+use crate::output::sci;
 use ridefmu_core::analysis::harmonic::{Wheel, response};
 use ridefmu_core::assembly::StateSpace;
 use ridefmu_core::error::Result;

@@ -14,10 +14,11 @@ use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use crate::args;
+use crate::documentation::escape;
+use crate::output::write_folder_atomically;
+use crate::shipped;
 use clap::Args;
-use ridefmu::args;
-use ridefmu::documentation::escape;
-use ridefmu::output::write_folder_atomically;
 use ridefmu_core::analysis::ride::ROAD_CLASSES;
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::Model;
@@ -26,14 +27,14 @@ use ridefmu_core::model::Model;
 pub struct ReportArgs {
     #[arg(long, default_value = "report")]
     out: PathBuf,
-    /// Folder with the packaged FMUs that produce the harmonic figures.
-    #[arg(long, default_value = "fmu")]
-    fmu_dir: PathBuf,
+    /// Folder with the packaged FMUs (default: ./fmu, else the FMUs shipped with ridefmu).
+    #[arg(long)]
+    fmu_dir: Option<PathBuf>,
 }
 
 impl ReportArgs {
     pub fn run(self) -> Result<()> {
-        build(&self.out, &self.fmu_dir)
+        build(&self.out, &shipped::fmu_folder(self.fmu_dir.as_deref())?)
     }
 }
 

@@ -5,8 +5,8 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use ridefmu::master;
-use ridefmu::output::sci;
+use crate::master;
+use crate::output::sci;
 use ridefmu_core::analysis::equivalent;
 use ridefmu_core::analysis::ride::{self, Ride};
 use ridefmu_core::error::Result;

@@ -1,6 +1,6 @@
 //! Ride of the thesis' models on ISO 8608 roads, frequency domain.
 
-use ridefmu::output::sci;
+use crate::output::sci;
 use ridefmu_core::analysis::ride::{self, Rms};
 use ridefmu_core::analysis::weighting::comfort;
 use ridefmu_core::error::Result;

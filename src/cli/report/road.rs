@@ -4,9 +4,9 @@ use std::f64::consts::PI;
 use std::path::Path;
 use std::sync::Arc;
 
-use ridefmu::args;
-use ridefmu::master;
-use ridefmu::output::sci;
+use crate::args;
+use crate::master;
+use crate::output::sci;
 use ridefmu_core::analysis::ride;
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::Model;

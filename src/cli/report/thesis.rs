@@ -3,9 +3,9 @@
 
 use std::path::Path;
 
-use ridefmu::loader::{Fmu, Instance};
-use ridefmu::master::fmu_path;
-use ridefmu::output::sci;
+use crate::loader::{Fmu, Instance};
+use crate::master::fmu_path;
+use crate::output::sci;
 use ridefmu_core::analysis::random::wheel_force_response;
 use ridefmu_core::error::Result;
 
