@@ -232,12 +232,8 @@ fn print_json(model: &Model, options: &Options, rows: &[Row], carpet: &Carpet) {
         .iter()
         .flat_map(|(c_sky, line)| line.iter().map(move |p| json!({"skyhook": c_sky, "passive": p.0, "body.a_wk": p.1, "tire.force": p.2})))
         .collect();
-    println!(
-        "{}",
-        serde_json::to_string_pretty(
-            &json!({"model": model.name, "road_class": options.road_class, "speed": options.speed, "laws": table, "carpet": grid})
-        )
-        .expect("JSON")
+    crate::output::print_json(
+        &json!({"model": model.name, "road_class": options.road_class, "speed": options.speed, "laws": table, "carpet": grid}),
     );
 }
 

@@ -99,7 +99,7 @@ impl HarmonicArgs {
             write_atomically(&path, |partial| plot(partial, &title, &response))?;
         }
         if self.common.json {
-            println!("{}", serde_json::to_string(&to_json(model, &excitation, &response)).expect("JSON"));
+            crate::output::print_json(&to_json(model, &excitation, &response));
         } else {
             print(model, &excitation, &response);
         }

@@ -17,7 +17,9 @@ pub mod simulate;
 pub mod sweep;
 pub mod table;
 
-use clap::{Parser, Subcommand};
+use std::ffi::OsString;
+
+use clap::{CommandFactory, Parser, Subcommand};
 use ridefmu_core::error::Result;
 
 #[derive(Parser)]
@@ -105,5 +107,41 @@ impl Command {
             Command::Report(a) => a.run(),
             Command::Bench(a) => a.run(),
         }
+    }
+}
+
+/// Runs the command line `args` (the program's name first) and returns the exit code: 0, 1 with
+/// the error on stderr, clap's code for arguments it refuses, and 2 with the help where no
+/// command is named (so a script that expected FMUs fails; bare `ridefmu` builds them only in
+/// its own checkout).
+pub fn command_line(args: Vec<OsString>) -> u8 {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return u8::try_from(e.exit_code()).unwrap_or(2);
+        }
+    };
+    let Some(command) = cli.command else {
+        eprint!("{}", Cli::command().render_help());
+        eprintln!("\nridefmu: name a command; `ridefmu package` builds every FMU into ./fmu");
+        return 2;
+    };
+    match command.run() {
+        Ok(()) => 0,
+        Err(message) => {
+            eprintln!("ridefmu: {message}");
+            1
+        }
+    }
+}
+
+/// Rust ignores SIGPIPE, so printing into a closed pipe (`ridefmu ride … | head`) fails, and
+/// `println!` panics on it; a command-line tool ends quietly there, as with the default action.
+pub fn restore_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to its default, before the command's threads exist.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }

@@ -27,6 +27,9 @@ pub struct PackageArgs {
     /// darwin64. A subset is for quick local builds: a shipped FMU carries all three.
     #[arg(long = "platform", value_name = "PLATFORM", value_delimiter = ',')]
     platforms: Vec<String>,
+    /// Print nothing but errors.
+    #[arg(long)]
+    quiet: bool,
     /// Shipped units to package: QuarterCar1DOF, QuarterCar2DOF, BicycleCar, HalfCar, FullCar,
     /// Road (with Road, each car's system too).
     models: Vec<String>,
@@ -34,7 +37,7 @@ pub struct PackageArgs {
 
 impl PackageArgs {
     pub fn run(self) -> Result<()> {
-        package_units(&self.out, &self.files, &self.models, &self.platforms)
+        package_units(&self.out, &self.files, &self.models, &self.platforms, self.quiet)
     }
 }
 
@@ -73,11 +76,16 @@ fn units(files: &[PathBuf], names: &[String]) -> Result<Vec<(Definition, Vec<Str
 }
 
 /// Builds the binaries of `platforms` (every platform when none is named), then packages the
-/// units; prints how long each platform's build took and each FMU's size.
-pub fn package_units(out: &Path, files: &[PathBuf], names: &[String], platforms: &[String]) -> Result<()> {
+/// units; prints how long each platform's build took and each FMU's size, unless `quiet`.
+pub fn package_units(out: &Path, files: &[PathBuf], names: &[String], platforms: &[String], quiet: bool) -> Result<()> {
     let units = units(files, names)?;
-    let libraries = build_libraries(&Platform::select(platforms)?)?;
-    println!("{:<22} {:<32} {:>9}  natural frequencies (rad/s)", "unit", "file (FMI 2.0; FMI 3.0 in fmi3/)", "size");
+    let libraries = build_libraries(&Platform::select(platforms)?, quiet)?;
+    let say = |line: String| {
+        if !quiet {
+            println!("{line}");
+        }
+    };
+    say(format!("{:<22} {:<32} {:>9}  natural frequencies (rad/s)", "unit", "file (FMI 2.0; FMI 3.0 in fmi3/)", "size"));
     let mut packaged = Vec::new();
     for (definition, notes) in units {
         let path = package_with(&definition, Edition::Fmi2, &libraries, out)?;
@@ -88,9 +96,9 @@ pub fn package_units(out: &Path, files: &[PathBuf], names: &[String], platforms:
             let modes = Modes::new(&Mechanics::assemble(model, &model.defaults()));
             modes.omega.iter().map(|w| format!("{w:.3}")).collect::<Vec<_>>().join(", ")
         });
-        println!("{:<22} {:<32} {:>6} kB  {omega}", definition.name(), path.display(), size / 1024);
+        say(format!("{:<22} {:<32} {:>6} kB  {omega}", definition.name(), path.display(), size / 1024));
         for note in notes {
-            println!("  note: {note}");
+            say(format!("  note: {note}"));
         }
     }
     // Every car packaged with the road also gets its system, and with the controller too its
@@ -103,13 +111,13 @@ pub fn package_units(out: &Path, files: &[PathBuf], names: &[String], platforms:
                 let path = ssp::write(car, road, controller, &fmus, &out.join("systems"))?;
                 let size = std::fs::metadata(&path).map_err(|e| Error::io(&path, e))?.len();
                 let what = if controller.is_some() { "closed by a skyhook controller per corner" } else { "on the road" };
-                println!(
+                say(format!(
                     "{:<22} {:<32} {:>6} kB  {} {what}",
                     ssp::system_name(car.name(), controller.is_some()),
                     path.display(),
                     size / 1024,
                     car.name()
-                );
+                ));
             }
         }
     }
@@ -118,7 +126,7 @@ pub fn package_units(out: &Path, files: &[PathBuf], names: &[String], platforms:
 
 /// The FMU library for each platform: built (and the cross tools installed) where missing in a
 /// source tree, else taken from the shipped FMUs (see [`shipped::runtime`]).
-fn build_libraries(selected: &[Platform]) -> Result<Vec<platform::Library>> {
+fn build_libraries(selected: &[Platform], quiet: bool) -> Result<Vec<platform::Library>> {
     let runtime = shipped::runtime()?;
     if runtime == Runtime::Build {
         platform::install_tools(selected)?;
@@ -126,17 +134,22 @@ fn build_libraries(selected: &[Platform]) -> Result<Vec<platform::Library>> {
     let mut libraries = Vec::new();
     for &p in selected {
         // Progress on stderr: the commands that package for a run print their results on stdout.
-        eprint!("{:<9} {:<42} ", p.folder(), p.targets().join(", "));
+        if !quiet {
+            eprint!("{:<9} {:<42} ", p.folder(), p.targets().join(", "));
+        }
         let start = std::time::Instant::now();
-        match &runtime {
+        let source = match &runtime {
             Runtime::Build => {
                 libraries.push(platform::build(p)?);
-                eprintln!("{:>6.1} s", start.elapsed().as_secs_f64());
+                String::new()
             }
             Runtime::Shipped(folder) => {
                 libraries.push(platform::shipped(p, folder)?);
-                eprintln!("{:>6.1} s  from the FMUs shipped in {}", start.elapsed().as_secs_f64(), folder.display());
+                format!("  from the FMUs shipped in {}", folder.display())
             }
+        };
+        if !quiet {
+            eprintln!("{:>6.1} s{source}", start.elapsed().as_secs_f64());
         }
     }
     Ok(libraries)
@@ -162,7 +175,7 @@ impl PackagedForRun {
     /// `command` (`name`: one per unit a command packages).
     pub fn of(definition: &Definition, command: &str) -> Result<PackagedForRun> {
         let folder = std::env::temp_dir().join(format!("ridefmu-{command}-{}-{}", definition.name(), std::process::id()));
-        let fmu = package_with(definition, Edition::Fmi2, &build_libraries(&[Platform::Linux64])?, &folder)?;
+        let fmu = package_with(definition, Edition::Fmi2, &build_libraries(&[Platform::Linux64], false)?, &folder)?;
         Ok(PackagedForRun { folder, fmu })
     }
 }

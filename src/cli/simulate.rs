@@ -37,7 +37,7 @@ pub struct SimulateArgs {
     /// Leave the first seconds out of the summary (the start from rest).
     #[arg(long, default_value_t = 0.0)]
     settle: f64,
-    /// Set a car or road variable (repeatable): --set iso8608.seed=7 --set body.mass=300
+    /// Set a car or road variable (repeatable): --set seed=7 --set body.mass=300
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// Write every road and car output at every step to this CSV file.

@@ -62,6 +62,9 @@ pub struct SweepArgs {
     /// Set a parameter of every design (repeatable): --set rayleigh.beta=0
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
+    /// Print nothing: the files asked for are the results.
+    #[arg(long)]
+    quiet: bool,
 }
 
 impl SweepArgs {
@@ -78,9 +81,9 @@ impl SweepArgs {
             (None, None, None) => None,
             _ => return Err(Error::Invalid("give one of --grid, --random and --lhs".into())),
         };
-        let (vary, designs, seed, out, parquet, json, plot) =
-            (self.vary, self.designs, self.seed, self.out, self.parquet, self.json, self.plot);
-        run(&model, &parameters, &road, &Options { vary, sampling, designs, seed, out, parquet, json, plot })
+        let (vary, designs, seed, out, parquet, json, plot, quiet) =
+            (self.vary, self.designs, self.seed, self.out, self.parquet, self.json, self.plot, self.quiet);
+        run(&model, &parameters, &road, &Options { vary, sampling, designs, seed, out, parquet, json, plot, quiet })
     }
 }
 
@@ -95,6 +98,8 @@ pub struct Options {
     pub parquet: Option<PathBuf>,
     pub json: Option<PathBuf>,
     pub plot: Option<PathBuf>,
+    /// Print nothing (the files asked for are the results).
+    pub quiet: bool,
 }
 
 /// `NAME=LOW..HIGH`.
@@ -203,34 +208,8 @@ pub fn run(model: &Model, base: &[f64], road: &Road, options: &Options) -> Resul
     let mut on_front = vec![false; outcomes.len()];
     front.iter().for_each(|&i| on_front[i] = true);
 
-    if let Some(note) = args::linearization(model, "every design", "`ridefmu simulate` runs the model itself") {
-        println!("{note}");
-    }
-    println!(
-        "{} designs of {} in {elapsed:.2} s ({:.0} designs/s on {} threads), RMS over {}",
-        outcomes.len(),
-        model.name,
-        outcomes.len() as f64 / elapsed,
-        rayon::current_num_threads(),
-        road.band()
-    );
-    report_bad(&outcomes);
-    println!("Pareto front (comfort: Wk RMS m/s2, road holding: tire load RMS N, suspension travel: RMS m): {} designs", front.len());
-    println!(
-        "{:>9} {}  {:>11} {:>11} {:>11}",
-        "design",
-        names.iter().map(|n| format!("{n:>22}")).collect::<String>(),
-        "comfort",
-        "holding",
-        "travel"
-    );
-    for &i in front.iter().take(12) {
-        let [c, h, t] = objectives[i].expect("on the front");
-        let row: String = designs[i].iter().map(|v| format!("{:>22}", sci(*v, 4))).collect();
-        println!("{i:>9} {row}  {:>11} {:>11} {:>11}", sci(c, 3), sci(h, 3), sci(t, 3));
-    }
-    if front.len() > 12 {
-        println!("… {} more on the front (see the CSV's pareto column)", front.len() - 12);
+    if !options.quiet {
+        print_summary(model, road, (&names, &designs), &outcomes, &objectives, &front, elapsed);
     }
     if options.out.is_some() || options.parquet.is_some() {
         let columns = table(&names, &designs, &outcomes, &objectives, &on_front, &metric_columns);
@@ -248,6 +227,48 @@ pub fn run(model: &Model, base: &[f64], road: &Road, options: &Options) -> Resul
         plot::carpet(path, &format!("{}: {} designs, the Pareto front marked", model.name, outcomes.len()), &objectives, &on_front)?;
     }
     Ok(())
+}
+
+/// What the command prints: how many designs in what time, the bad ones, and the first of the
+/// Pareto front.
+fn print_summary(
+    model: &Model,
+    road: &Road,
+    (names, designs): (&[String], &[Vec<f64>]),
+    outcomes: &[Outcome],
+    objectives: &[Option<[f64; 3]>],
+    front: &[usize],
+    elapsed: f64,
+) {
+    if let Some(note) = args::linearization(model, "every design", "`ridefmu simulate` runs the model itself") {
+        println!("{note}");
+    }
+    println!(
+        "{} designs of {} in {elapsed:.2} s ({:.0} designs/s on {} threads), RMS over {}",
+        outcomes.len(),
+        model.name,
+        outcomes.len() as f64 / elapsed,
+        rayon::current_num_threads(),
+        road.band()
+    );
+    report_bad(outcomes);
+    println!("Pareto front (comfort: Wk RMS m/s2, road holding: tire load RMS N, suspension travel: RMS m): {} designs", front.len());
+    println!(
+        "{:>9} {}  {:>11} {:>11} {:>11}",
+        "design",
+        names.iter().map(|n| format!("{n:>22}")).collect::<String>(),
+        "comfort",
+        "holding",
+        "travel"
+    );
+    for &i in front.iter().take(12) {
+        let [c, h, t] = objectives[i].expect("on the front");
+        let row: String = designs[i].iter().map(|v| format!("{:>22}", sci(*v, 4))).collect();
+        println!("{i:>9} {row}  {:>11} {:>11} {:>11}", sci(c, 3), sci(h, 3), sci(t, 3));
+    }
+    if front.len() > 12 {
+        println!("… {} more on the front (see the CSV's pareto column)", front.len() - 12);
+    }
 }
 
 fn report_bad(outcomes: &[Outcome]) {

@@ -446,6 +446,15 @@ impl Run {
     }
 }
 
+/// Set by Ctrl-C where [`stop_on_ctrl_c`] installed the handler.
+static STOP_REQUESTED: AtomicBool = AtomicBool::new(false);
+
+/// Makes Ctrl-C stop a [`run`] after its current step instead of ending the process: for the
+/// command line, once. A host that handles Ctrl-C itself (the Python interpreter) keeps its own.
+pub fn stop_on_ctrl_c() {
+    let _ = ctrlc::set_handler(|| STOP_REQUESTED.store(true, Ordering::SeqCst));
+}
+
 /// Runs the car on the road as `options` say, writing the CSV if asked. Ctrl-C stops it after
 /// the current step with everything so far written and summarized; a progress bar shows on
 /// stderr once it has taken a second.
@@ -454,16 +463,12 @@ pub fn run(model: &Arc<Model>, options: &Options) -> Result<Run> {
     let mut master = Master::new(model, &fmus, options)?;
     let mut recorder = Recorder::new(model, &master, options)?;
     let steps = master.planned_steps();
-    let stop_requested = Arc::new(AtomicBool::new(false));
-    let flag = stop_requested.clone();
-    // A second handler cannot be installed (only when run twice in one process): then Ctrl-C
-    // keeps its default meaning.
-    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
+    STOP_REQUESTED.store(false, Ordering::SeqCst);
     let progress = indicatif::ProgressBar::with_draw_target(Some(steps as u64), indicatif::ProgressDrawTarget::hidden());
     let started = Instant::now();
     recorder.record(0, master.road_values(), master.car_values())?;
     for k in 0..steps {
-        if stop_requested.load(Ordering::SeqCst) {
+        if STOP_REQUESTED.load(Ordering::SeqCst) {
             break;
         }
         master.step()?;
