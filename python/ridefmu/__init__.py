@@ -75,15 +75,24 @@ def _options(options: Mapping[str, Any]) -> List[str]:
         if value is None or value is False:
             continue
         option = "--" + key.replace("_", "-")
+        # `--option=value`: a value that starts with a minus sign is then not taken for an option.
         if value is True:
             argv.append(option)
         elif isinstance(value, (list, tuple)):
-            argv += [option, ",".join(_number(v) if isinstance(v, float) else str(v) for v in value)]
+            argv.append(f"{option}=" + ",".join(_number(v) if isinstance(v, float) else str(v) for v in value))
         elif isinstance(value, float):
-            argv += [option, _number(value)]
+            argv.append(f"{option}={_number(value)}")
         else:
-            argv += [option, str(value)]
+            argv.append(f"{option}={value}")
     return argv
+
+
+def _read_csv(path: pathlib.Path, **options: Any) -> pd.DataFrame:
+    """A CSV the command line wrote, every number to the bit it printed: pandas 3 parses
+    round-trip by default; earlier pandas only when asked."""
+    if int(pd.__version__.split(".")[0]) < 3:
+        options["float_precision"] = "round_trip"
+    return pd.read_csv(path, **options)
 
 
 def models() -> List[str]:
@@ -294,7 +303,7 @@ class Model:
         with tempfile.TemporaryDirectory(prefix="ridefmu-simulate-") as folder:
             csv = pathlib.Path(folder) / "run.csv"
             d = _one(self._argv("simulate", *_options({**opts, "out": str(csv)}), *seed_option, "--json"))
-            frame = pd.read_csv(csv, index_col="time", float_precision="round_trip")
+            frame = _read_csv(csv, index_col="time")
         if outputs is not None:
             missing = [o for o in outputs if o not in frame.columns]
             if missing:
@@ -342,4 +351,4 @@ def sweep(model: Model, vary: Optional[Mapping[str, Tuple[float, float]]] = None
         for v in varied:
             argv += ["--vary", v]
         _run(argv)
-        return pd.read_csv(csv, float_precision="round_trip", keep_default_na=False, na_values=[""])
+        return _read_csv(csv, keep_default_na=False, na_values=[""])

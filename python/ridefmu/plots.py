@@ -19,19 +19,22 @@ def _axes(ax: Optional["Axes"], rows: int = 1) -> Any:
         return ax
     import matplotlib.pyplot as plt
 
-    _, axes = plt.subplots(rows, 1, sharex=True, squeeze=rows == 1, figsize=(7, 2.6 * rows + 1))
+    _, axes = plt.subplots(rows, 1, sharex=True, figsize=(7, 2.6 * rows + 1))
     return axes
 
 
 def frequency_response(model: "Model", frequencies: Iterable[float], inputs: Optional[Sequence[str]] = None,
-                       outputs: Optional[Sequence[str]] = None, ax: Any = None) -> Any:
-    """Magnitude (log–log) and phase of every ``output/input`` pair over ``frequencies`` (Hz)."""
+                       outputs: Optional[Sequence[str]] = None, ax: Any = None, label: Optional[str] = None) -> Any:
+    """Magnitude (log–log) and phase of every ``output/input`` pair over ``frequencies`` (Hz),
+    into the two axes ``ax`` (magnitude, phase) or new ones; ``label`` prefixes the legend's
+    names (to tell designs apart on the same axes)."""
     frame = model.frequency_response_frame(frequencies, inputs, outputs)
     magnitude, phase = _axes(ax, rows=2)
     for column in frame.columns:
         g = frame[column].to_numpy()
-        magnitude.loglog(frame.index, np.abs(g), label=column)
-        phase.semilogx(frame.index, np.degrees(np.angle(g)), label=column)
+        name = column if label is None else f"{label}: {column}"
+        magnitude.loglog(frame.index, np.abs(g), label=name)
+        phase.semilogx(frame.index, np.degrees(np.angle(g)), label=name)
     title = f"{model.name}: frequency response" + (" (linearized)" if frame.attrs["linearized"] else "")
     magnitude.set(title=title, ylabel="|G|")
     phase.set(xlabel="frequency (Hz)", ylabel="phase (deg)")
