@@ -175,7 +175,7 @@ impl PackagedForRun {
     /// `command` (`name`: one per unit a command packages).
     pub fn of(definition: &Definition, command: &str) -> Result<PackagedForRun> {
         let folder = std::env::temp_dir().join(format!("ridefmu-{command}-{}-{}", definition.name(), std::process::id()));
-        let fmu = package_with(definition, Edition::Fmi2, &build_libraries(&[Platform::Linux64], false)?, &folder)?;
+        let fmu = package_with(definition, Edition::Fmi2, &build_libraries(&[Platform::Linux64], true)?, &folder)?;
         Ok(PackagedForRun { folder, fmu })
     }
 }

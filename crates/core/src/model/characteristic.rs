@@ -88,12 +88,13 @@ impl Characteristic {
         }
     }
 
-    /// The parameters that are forces of a table: only values in order are physical.
-    pub fn table_forces(&self) -> Vec<usize> {
+    /// Whether parameter `p` is a force of a table: only values in order are physical. (No list
+    /// is made: packaging asks this of every parameter at every probe of the dependencies.)
+    pub fn has_table_force(&self, p: usize) -> bool {
         match self {
-            Characteristic::Table { forces, .. } => forces.iter().flatten().copied().collect(),
-            Characteristic::Stop { contact, .. } => contact.table_forces(),
-            Characteristic::Linear(_) | Characteristic::Asymmetric { .. } => Vec::new(),
+            Characteristic::Table { forces, .. } => forces.contains(&Some(p)),
+            Characteristic::Stop { contact, .. } => contact.has_table_force(p),
+            Characteristic::Linear(_) | Characteristic::Asymmetric { .. } => false,
         }
     }
 

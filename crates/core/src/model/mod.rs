@@ -313,7 +313,7 @@ impl Model {
     /// Whether parameter `i` is a force of a characteristic table (see
     /// [`Characteristic::table_forces`]).
     pub fn is_table_force(&self, i: usize) -> bool {
-        self.elements.iter().flat_map(|e| std::iter::once(&e.stiffness).chain(&e.damping)).any(|c| c.table_forces().contains(&i))
+        self.elements.iter().flat_map(|e| std::iter::once(&e.stiffness).chain(&e.damping)).any(|c| c.has_table_force(i))
     }
 
     /// Checks that every characteristic at `parameters` is one its element can have (see
