@@ -446,13 +446,17 @@ impl Run {
     }
 }
 
-/// Set by Ctrl-C where [`stop_on_ctrl_c`] installed the handler.
+/// Set by Ctrl-C once a [`run`] has installed the handler.
 static STOP_REQUESTED: AtomicBool = AtomicBool::new(false);
+/// Whether a [`run`] installs the Ctrl-C handler (see [`stop_on_ctrl_c`]).
+static STOPPABLE: AtomicBool = AtomicBool::new(false);
 
-/// Makes Ctrl-C stop a [`run`] after its current step instead of ending the process: for the
-/// command line, once. A host that handles Ctrl-C itself (the Python interpreter) keeps its own.
+/// Makes Ctrl-C stop a [`run`] after its current step, with what it has so far written and
+/// summarized, instead of ending the process: for the command line. The handler is installed
+/// by the first run, so that Ctrl-C ends every other command as usual; a host that handles
+/// Ctrl-C itself (the Python interpreter) keeps its own.
 pub fn stop_on_ctrl_c() {
-    let _ = ctrlc::set_handler(|| STOP_REQUESTED.store(true, Ordering::SeqCst));
+    STOPPABLE.store(true, Ordering::SeqCst);
 }
 
 /// Runs the car on the road as `options` say, writing the CSV if asked. Ctrl-C stops it after
@@ -464,6 +468,9 @@ pub fn run(model: &Arc<Model>, options: &Options) -> Result<Run> {
     let mut recorder = Recorder::new(model, &master, options)?;
     let steps = master.planned_steps();
     STOP_REQUESTED.store(false, Ordering::SeqCst);
+    if STOPPABLE.swap(false, Ordering::SeqCst) {
+        let _ = ctrlc::set_handler(|| STOP_REQUESTED.store(true, Ordering::SeqCst));
+    }
     let progress = indicatif::ProgressBar::with_draw_target(Some(steps as u64), indicatif::ProgressDrawTarget::hidden());
     let started = Instant::now();
     recorder.record(0, master.road_values(), master.car_values())?;
