@@ -67,6 +67,14 @@ def _number(x: float) -> str:
     return repr(float(x))
 
 
+def _plain(value: Any) -> Any:
+    """numpy scalars and arrays in a model-file structure as the Python numbers and lists JSON
+    knows."""
+    if isinstance(value, (np.generic, np.ndarray)):
+        return value.tolist()
+    raise TypeError(f"{value!r} ({type(value).__name__}) has no place in a model file")
+
+
 def _options(options: Mapping[str, Any]) -> List[str]:
     """Keyword arguments as the command's options: ``road_class="C"`` is ``--road-class C``, a
     true flag is the bare option, a sequence is comma-separated, None and False are left out."""
@@ -151,7 +159,7 @@ class Model:
     def from_dict(cls, structure: Mapping[str, Any]) -> "Model":
         """The model of the model-file structure as Python data (the tables of a model file as
         dicts and lists): written as a model file and read as one, with the same checks."""
-        text = _native.toml_from_json(json.dumps(structure))
+        text = _native.toml_from_json(json.dumps(structure, default=_plain))
         name = str(structure.get("name", "model")) if isinstance(structure, Mapping) else "model"
         folder = tempfile.TemporaryDirectory(prefix="ridefmu-model-")
         path = pathlib.Path(folder.name) / f"{name}.toml"

@@ -242,3 +242,26 @@ def test_the_notebook_answers_its_design_question(installed, tmp_path):
 
     assert comfort(best) < comfort(best - step) and comfort(best) < comfort(best + step)
     assert "times the least dynamic tire load" in text and "simulated" in text
+
+
+def test_a_model_from_a_dict_is_the_model_file_it_came_from(installed, tmp_path):
+    """`Model.from_dict` of a model file read with tomllib (one number as a numpy scalar, as
+    data often arrives) is that file's model: the same parameters, state space and modes."""
+    files = [cli.ROOT / "examples" / "models" / name for name in ("ThreeAxleTruck.toml", "QuarterCarNonlinear.toml")]
+    got = in_empty_folder(installed, tmp_path, f"""
+        import json, tomllib
+        import numpy as np
+        import ridefmu
+        out = []
+        for path in {[str(f) for f in files]!r}:
+            with open(path, "rb") as f:
+                structure = tomllib.load(f)
+            inertia = structure["coordinates"][0]["inertia"]
+            inertia["default"] = np.float64(inertia["default"])
+            a, b = ridefmu.Model.from_dict(structure), ridefmu.Model.from_file(path)
+            same = lambda x, y: all(np.array_equal(x[k], y[k]) for k in ("A", "B", "C", "D"))
+            out.append([a.name == b.name, a.parameters == b.parameters, same(a.state_space(), b.state_space()),
+                        a.modes()["omega"].tolist() == b.modes()["omega"].tolist()])
+        print(json.dumps(out))
+    """)
+    assert got == [[True] * 4] * len(files), got
