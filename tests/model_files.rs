@@ -11,6 +11,7 @@ use std::process::Command;
 
 use common::*;
 use fmi_sys::fmi2 as sys;
+use rayon::prelude::*;
 use ridefmu_core::error::Error;
 use ridefmu_core::model::file;
 use ridefmu_runtime::fmi2::description::model_description;
@@ -266,28 +267,30 @@ fn mutated_model_files_become_fmus_or_refusals_never_panics() {
                 .unwrap_or_else(|| std::fs::read_to_string(format!("{}/examples/models/{n}.toml", env!("CARGO_MANIFEST_DIR"))).unwrap())
         })
         .collect();
+    // The mutants in order from one seed, then packaged and run on every core: the counts
+    // are the same as one by one.
     let mut rng = Lcg(8_000_000_001);
-    let (mut accepted, mut refused) = (0, 0);
-    for case in 0..10_000 {
-        let source = &sources[case % sources.len()];
-        let text = mutate(source, &mut rng);
-        let outcome = catch_unwind(AssertUnwindSafe(|| match Definition::from_resource("mutant.toml", &text) {
-            Ok(definition) => {
-                exercise(&definition);
-                true
-            }
-            Err(Error::ModelFile(d)) => {
-                assert!(!d.message.is_empty() && d.line >= 1 && d.line <= text.lines().count().max(1) + 1, "{d:?}");
-                false
-            }
-            Err(other) => panic!("a refusal without a place: {other}"),
-        }));
-        match outcome {
-            Ok(true) => accepted += 1,
-            Ok(false) => refused += 1,
-            Err(_) => panic!("case {case} panicked on:\n{text}"),
-        }
-    }
+    let mutants: Vec<String> = (0..10_000).map(|case| mutate(&sources[case % sources.len()], &mut rng)).collect();
+    let outcomes: Vec<bool> = mutants
+        .par_iter()
+        .enumerate()
+        .map(|(case, text)| {
+            let outcome = catch_unwind(AssertUnwindSafe(|| match Definition::from_resource("mutant.toml", text) {
+                Ok(definition) => {
+                    exercise(&definition);
+                    true
+                }
+                Err(Error::ModelFile(d)) => {
+                    assert!(!d.message.is_empty() && d.line >= 1 && d.line <= text.lines().count().max(1) + 1, "{d:?}");
+                    false
+                }
+                Err(other) => panic!("a refusal without a place: {other}"),
+            }));
+            outcome.unwrap_or_else(|_| panic!("case {case} panicked on:\n{text}"))
+        })
+        .collect();
+    let accepted = outcomes.iter().filter(|&&a| a).count();
+    let refused = outcomes.len() - accepted;
     println!("10000 mutated model files: {accepted} packaged and run, {refused} refused with a message");
     assert!(accepted > 500 && refused > 500, "the mutations should exercise both ways: {accepted} accepted, {refused} refused");
 }

@@ -248,8 +248,8 @@ class Model:
                            outputs: Optional[Sequence[str]] = None) -> np.ndarray:
         """``G(iω)`` at each frequency in Hz: a complex array ``[frequency, output, input]``.
         ``inputs`` are FMU inputs or a road's name for its profile (``v = iω z``; default every
-        road's), ``outputs`` the model's (default all); ``.attrs``-like names are in
-        :meth:`frequency_response_frame`."""
+        road's), ``outputs`` the model's (default all). :meth:`frequency_response_frame` gives
+        the same values with their names."""
         d = self._frf(frequencies, inputs, outputs)
         return np.array(d["real"], dtype=float) + 1j * np.array(d["imag"], dtype=float)
 
