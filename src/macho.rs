@@ -25,6 +25,7 @@ const LC_CODE_SIGNATURE: u32 = 0x1d;
 const LC_DYLD_INFO: u32 = 0x22;
 const LC_DYLD_INFO_ONLY: u32 = 0x8000_0022;
 const LC_DYLD_EXPORTS_TRIE: u32 = 0x8000_0033;
+const LC_UUID: u32 = 0x1b;
 
 const CSMAGIC_EMBEDDED_SIGNATURE: u32 = 0xfade_0cc0;
 const CSMAGIC_CODEDIRECTORY: u32 = 0xfade_0c02;
@@ -324,6 +325,28 @@ pub fn keep_exports(image: &mut [u8], keep: impl Fn(&str) -> bool) -> Result<usi
 /// Recomputes the page hashes of every code directory in an image's embedded signature, as
 /// `codesign` would after the image changed; an unsigned image is left as it is. Only the
 /// hashes change, so an ad-hoc (linker) signature stays what it was.
+/// Sets the image's UUID from its content, as Apple's linker does and zig's does not (its
+/// UUID differs from build to build of the same code): the first 16 bytes of the SHA-256 of the
+/// image up to its code signature with the UUID zeroed, marked as a name-based UUID (RFC 4122
+/// variant, version 5). The signature is brought up to date afterwards.
+pub fn set_content_uuid(image: &mut [u8]) -> Result<()> {
+    let Some(command) = find(image, &[LC_UUID])? else { return Ok(()) };
+    let at = command.at + 8;
+    if command.size < 24 || at + 16 > image.len() {
+        return Err("malformed LC_UUID".into());
+    }
+    image[at..at + 16].fill(0);
+    let signed = match find(image, &[LC_CODE_SIGNATURE])? {
+        Some(signature) => u32_le(image, signature.at + 8)? as usize,
+        None => image.len(),
+    };
+    let digest = Sha256::digest(&image[..signed.min(image.len())]);
+    image[at..at + 16].copy_from_slice(&digest[..16]);
+    image[at + 6] = (image[at + 6] & 0x0f) | 0x50;
+    image[at + 8] = (image[at + 8] & 0x3f) | 0x80;
+    Ok(())
+}
+
 pub fn update_code_signature(image: &mut [u8]) -> Result<()> {
     let Some(command) = find(image, &[LC_CODE_SIGNATURE])? else { return Ok(()) };
     let base = u32_le(image, command.at + 8)? as usize;
@@ -362,6 +385,21 @@ pub fn update_code_signature(image: &mut [u8]) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_uuid_follows_the_content_not_the_uuid_it_had() {
+        let with_uuid = |uuid: [u8; 16], text: u8| {
+            let mut image = image(0x0100_0007, &[command(LC_UUID, &[], &uuid)], 4096);
+            image[4000] = text;
+            set_content_uuid(&mut image).unwrap();
+            image
+        };
+        let (a, b) = (with_uuid([1; 16], 7), with_uuid([9; 16], 7));
+        assert_eq!(a, b);
+        assert_ne!(a, with_uuid([1; 16], 8), "other content, another UUID");
+        let uuid = &a[HEADER_SIZE + 8..HEADER_SIZE + 24];
+        assert!(uuid[6] >> 4 == 5 && uuid[8] >> 6 == 2 && uuid.iter().any(|&x| x != 0), "{uuid:?}");
+    }
 
     /// A thin image: the header, then `commands`, then zeros up to `size` bytes.
     fn image(cputype: u32, commands: &[Vec<u8>], size: usize) -> Vec<u8> {

@@ -15,21 +15,6 @@ use ridefmu_core::error::{Error, Result};
 use ridefmu_runtime::fmu::{Definition, Edition, RESOURCE_FILE};
 use ridefmu_runtime::{fmi2, fmi3};
 
-/// The FMU shared library that cargo built with the running executable: cargo compiles the
-/// runtime crate's `cdylib` into `deps/` together with the `rlib` the executable links, and
-/// copies it beside the executable only when the runtime is built on its own; the newer one wins.
-pub fn library_beside_executable() -> Result<PathBuf> {
-    let exe = std::env::current_exe().map_err(|e| Error::Invalid(format!("cannot locate the running executable: {e}")))?;
-    let dir = exe.parent().ok_or_else(|| Error::Invalid("the running executable has no folder".into()))?;
-    let file = format!("{}{RUNTIME_LIBRARY}{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
-    [dir.join(&file), dir.join("deps").join(&file)]
-        .into_iter()
-        .filter_map(|p| Some((fs::metadata(&p).ok()?.modified().ok()?, p)))
-        .max()
-        .map(|(_, p)| p)
-        .ok_or_else(|| Error::Invalid(format!("the FMU library {file} is not in {}: build with `cargo build --release`", dir.display())))
-}
-
 /// The runtime crate's library name, which names its shared library on every platform.
 pub const RUNTIME_LIBRARY: &str = "ridefmu_runtime";
 

@@ -1,9 +1,14 @@
-//! The platforms every FMU carries, and how their binaries are built. linux64 is the library
-//! cargo built together with the running executable; win64 and darwin64 are cross-built by
-//! cargo into the same target folder, with mingw-w64 and with cargo-zigbuild (zig as the
-//! linker), which `tools/install-cross.sh` installs.
+//! The platforms every FMU carries, and how their binaries are built: by cargo into the
+//! executable's target folder, one target each — linux64 with the system linker, win64 with
+//! mingw-w64 and darwin64 with cargo-zigbuild (zig as the linker), which
+//! `tools/install-cross.sh` installs.
 //!
-//! The cross builds are cdylib-only with link-time optimization: LLVM then internalizes almost
+//! The same commit gives the same binaries in any checkout: the source tree's and cargo's home
+//! paths are written as `/ridefmu` and `/cargo` (`--remap-path-prefix`; they were in panic
+//! locations, and through them in the ThinLTO symbol hashes and the linux build ID), and a Mac
+//! image's UUID, which zig draws anew at every link, is set from its content.
+//!
+//! The builds are cdylib-only with link-time optimization: LLVM then internalizes almost
 //! every symbol but the `fmi2*` functions and the linker drops the code nothing calls. zig's
 //! Mach-O linker ignores export lists, so without LTO each darwin slice exported some 2700 Rust
 //! symbols and kept their code (2.9 MB instead of 0.7); the DLL shrinks from 3.1 to 0.75 MB and
@@ -15,7 +20,6 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::macho;
-use crate::package::library_beside_executable;
 use crate::package::{Binary, RUNTIME_LIBRARY};
 use ridefmu_runtime::fmu::Edition;
 
@@ -172,6 +176,18 @@ impl Build {
         })
     }
 
+    /// Rust flags that write the source tree's path as `/ridefmu` and cargo's home (the
+    /// registry's sources) as `/cargo` into the library (panic locations, debug info): the
+    /// same library from any checkout. They replace any `RUSTFLAGS` of the caller's.
+    fn remapped_paths(&self) -> String {
+        let home = std::env::var_os("CARGO_HOME")
+            .map(PathBuf::from)
+            .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")))
+            .unwrap_or_default();
+        let remap = |from: &Path, to: &str| format!("--remap-path-prefix={}={to}", from.display());
+        [remap(&self.manifest_dir, "/ridefmu"), remap(&home, "/cargo")].join("\u{1f}")
+    }
+
     fn tools(&self) -> PathBuf {
         self.target_dir.join("tools")
     }
@@ -194,7 +210,8 @@ impl Build {
             .arg("--target-dir")
             .arg(&self.target_dir)
             .args(["--profile", &self.profile, "--lib", "--crate-type", "cdylib", "--target", target])
-            .args(["--config", &format!("profile.{}.lto=true", self.profile)]);
+            .args(["--config", &format!("profile.{}.lto=true", self.profile)])
+            .env("CARGO_ENCODED_RUSTFLAGS", self.remapped_paths());
         let output = command.output().map_err(|e| format!("cannot run {:?}: {e}", command.get_program()))?;
         if !output.status.success() {
             return Err(Error::Invalid(format!(
@@ -203,7 +220,13 @@ impl Build {
                 String::from_utf8_lossy(&output.stderr)
             )));
         }
-        let file = if zig { format!("lib{RUNTIME_LIBRARY}.dylib") } else { format!("{RUNTIME_LIBRARY}.dll") };
+        let file = if zig {
+            format!("lib{RUNTIME_LIBRARY}.dylib")
+        } else if target.contains("windows") {
+            format!("{RUNTIME_LIBRARY}.dll")
+        } else {
+            format!("lib{RUNTIME_LIBRARY}.so")
+        };
         let path = self.target_dir.join(target).join(&self.profile_dir).join(file);
         std::fs::read(&path).map_err(|e| Error::io(&path, e))
     }
@@ -275,30 +298,28 @@ pub fn shipped(platform: Platform, folder: &Path) -> Result<Library> {
 
 /// Builds (or finds up to date) the library of one platform.
 pub fn build(platform: Platform) -> Result<Library> {
+    let build = Build::of_this_executable()?;
     let images = match platform {
         Platform::Linux64 => {
             if !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
                 return Err("linux64 binaries come from a build on x86_64 Linux".into());
             }
-            let library = library_beside_executable()?;
-            vec![std::fs::read(&library).map_err(|e| Error::io(&library, e))?]
+            vec![build.cross(platform.targets()[0], false)?]
         }
-        Platform::Win64 => vec![Build::of_this_executable()?.cross(platform.targets()[0], false)?],
-        Platform::Darwin64 => {
-            let build = Build::of_this_executable()?;
-            platform
-                .targets()
-                .iter()
-                .map(|target| {
-                    let mut image = build.cross(target, true)?;
-                    // The FMI functions are the library's interface; zig's linker exports
-                    // every global symbol, which LTO leaves only a few of.
-                    macho::keep_exports(&mut image, |name| name.starts_with("_fmi2") || name.starts_with("_fmi3"))
-                        .map_err(|e| format!("{target}: {e}"))?;
-                    Ok(image)
-                })
-                .collect::<Result<Vec<_>>>()?
-        }
+        Platform::Win64 => vec![build.cross(platform.targets()[0], false)?],
+        Platform::Darwin64 => platform
+            .targets()
+            .iter()
+            .map(|target| {
+                let mut image = build.cross(target, true)?;
+                // The FMI functions are the library's interface; zig's linker exports
+                // every global symbol, which LTO leaves only a few of.
+                macho::keep_exports(&mut image, |name| name.starts_with("_fmi2") || name.starts_with("_fmi3"))
+                    .map_err(|e| format!("{target}: {e}"))?;
+                macho::set_content_uuid(&mut image).map_err(|e| format!("{target}: {e}"))?;
+                Ok(image)
+            })
+            .collect::<Result<Vec<_>>>()?,
     };
     Ok(Library { platform, images })
 }
