@@ -1,12 +1,19 @@
 //! The platforms every FMU carries, and how their binaries are built: by cargo into the
 //! executable's target folder, one target each — linux64 with the system linker, win64 with
-//! mingw-w64 and darwin64 with cargo-zigbuild (zig as the linker), which
-//! `tools/install-cross.sh` installs.
+//! mingw-w64, aarch64-linux with Debian's aarch64 cross gcc and darwin64 with cargo-zigbuild
+//! (zig as the linker), which `tools/install-cross.sh` installs.
+//!
+//! aarch64-linux is a platform of FMI 3.0 only: FMI 2.0 names no arm64 folder, and importers
+//! of FMI 2.0 on arm64 Linux (fmpy among them) look in `binaries/linux64`, which holds the
+//! x86_64 library. So the FMI 3.0 editions carry `binaries/aarch64-linux/`, the FMI 2.0
+//! editions do not, and FMI 2.0 users on arm64 take the FMI 3.0 edition.
 //!
 //! The same commit gives the same binaries in any checkout: the source tree's and cargo's home
 //! paths are written as `/ridefmu` and `/cargo` (`--remap-path-prefix`; they were in panic
-//! locations, and through them in the ThinLTO symbol hashes and the linux build ID), and a Mac
-//! image's UUID, which zig draws anew at every link, is set from its content.
+//! locations, and through them in the ThinLTO symbol hashes and the linux build ID), a Mac
+//! image's UUID, which zig draws anew at every link, is set from its content, and the DLL has
+//! no link time in its header and its import tables in an order that does not depend on the
+//! checkout's path (`tools/link-win64.sh`).
 //!
 //! The builds are cdylib-only with link-time optimization: LLVM then internalizes almost
 //! every symbol but the `fmi2*` functions and the linker drops the code nothing calls. zig's
@@ -28,26 +35,34 @@ pub enum Platform {
     Linux64,
     Win64,
     Darwin64,
+    Aarch64Linux,
 }
 
 /// The minimum macOS: the first with arm64, and what the Reference FMUs require too.
 const MACOS_DEPLOYMENT_TARGET: &str = "11.0";
 
 impl Platform {
-    pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Darwin64];
+    pub const ALL: [Platform; 4] = [Platform::Linux64, Platform::Win64, Platform::Darwin64, Platform::Aarch64Linux];
 
-    /// The folder under `binaries/`, as FMI 2.0 names it.
+    /// The platform's name: the folder under `binaries/` as FMI 2.0 names it, and as FMI 3.0
+    /// does for the platform FMI 2.0 lacks.
     pub fn folder(self) -> &'static str {
         match self {
             Platform::Linux64 => "linux64",
             Platform::Win64 => "win64",
             Platform::Darwin64 => "darwin64",
+            Platform::Aarch64Linux => "aarch64-linux",
         }
+    }
+
+    /// Whether an FMI 2.0 FMU can carry it.
+    pub fn in_fmi2(self) -> bool {
+        self != Platform::Aarch64Linux
     }
 
     pub fn extension(self) -> &'static str {
         match self {
-            Platform::Linux64 => "so",
+            Platform::Linux64 | Platform::Aarch64Linux => "so",
             Platform::Win64 => "dll",
             Platform::Darwin64 => "dylib",
         }
@@ -59,6 +74,7 @@ impl Platform {
             Platform::Linux64 => &["x86_64-unknown-linux-gnu"],
             Platform::Win64 => &["x86_64-pc-windows-gnu"],
             Platform::Darwin64 => &["x86_64-apple-darwin", "aarch64-apple-darwin"],
+            Platform::Aarch64Linux => &["aarch64-unknown-linux-gnu"],
         }
     }
 
@@ -77,6 +93,11 @@ impl Platform {
             if !selected.contains(&p) {
                 selected.push(p);
             }
+        }
+        if !selected.is_empty() && !selected.iter().any(|p| p.in_fmi2()) {
+            return Err(Error::Invalid(
+                "aarch64-linux is a platform of FMI 3.0 only (FMI 2.0 names no arm64 folder), and every unit is packaged in FMI 2.0 too: add linux64, win64 or darwin64".into(),
+            ));
         }
         Ok(if selected.is_empty() { Platform::ALL.to_vec() } else { selected })
     }
@@ -114,6 +135,7 @@ impl Library {
             self.images.clone()
         };
         Ok(match edition {
+            Edition::Fmi2 if !self.platform.in_fmi2() => Vec::new(),
             Edition::Fmi2 if self.platform == Platform::Darwin64 => {
                 vec![Binary {
                     folder: self.platform.folder().into(),
@@ -177,15 +199,20 @@ impl Build {
     }
 
     /// Rust flags that write the source tree's path as `/ridefmu` and cargo's home (the
-    /// registry's sources) as `/cargo` into the library (panic locations, debug info): the
-    /// same library from any checkout. They replace any `RUSTFLAGS` of the caller's.
-    fn remapped_paths(&self) -> String {
+    /// registry's sources) as `/cargo` into the library (panic locations, debug info), and keep
+    /// the build time out of a DLL's header: the same library from any checkout, at any time.
+    /// They replace any `RUSTFLAGS` of the caller's.
+    fn rust_flags(&self, target: &str) -> String {
         let home = std::env::var_os("CARGO_HOME")
             .map(PathBuf::from)
             .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")))
             .unwrap_or_default();
         let remap = |from: &Path, to: &str| format!("--remap-path-prefix={}={to}", from.display());
-        [remap(&self.manifest_dir, "/ridefmu"), remap(&home, "/cargo")].join("\u{1f}")
+        let mut flags = vec![remap(&self.manifest_dir, "/ridefmu"), remap(&home, "/cargo")];
+        if target.contains("windows") {
+            flags.push("-Clink-arg=-Wl,--no-insert-timestamp".into());
+        }
+        flags.join("\u{1f}")
     }
 
     fn tools(&self) -> PathBuf {
@@ -203,6 +230,13 @@ impl Build {
         } else {
             Command::new(&self.cargo)
         };
+        // The libraries are built as the shipped ones are, whatever profile settings the
+        // caller's environment holds.
+        for (name, _) in std::env::vars_os() {
+            if name.to_str().is_some_and(|n| n.starts_with("CARGO_PROFILE_")) {
+                command.env_remove(name);
+            }
+        }
         command
             .arg("rustc")
             .arg("--manifest-path")
@@ -211,7 +245,9 @@ impl Build {
             .arg(&self.target_dir)
             .args(["--profile", &self.profile, "--lib", "--crate-type", "cdylib", "--target", target])
             .args(["--config", &format!("profile.{}.lto=true", self.profile)])
-            .env("CARGO_ENCODED_RUSTFLAGS", self.remapped_paths());
+            .env("CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER", "aarch64-linux-gnu-gcc")
+            .env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", self.manifest_dir.join("tools/link-win64.sh"))
+            .env("CARGO_ENCODED_RUSTFLAGS", self.rust_flags(target));
         let output = command.output().map_err(|e| format!("cannot run {:?}: {e}", command.get_program()))?;
         if !output.status.success() {
             return Err(Error::Invalid(format!(
@@ -306,7 +342,7 @@ pub fn build(platform: Platform) -> Result<Library> {
             }
             vec![build.cross(platform.targets()[0], false)?]
         }
-        Platform::Win64 => vec![build.cross(platform.targets()[0], false)?],
+        Platform::Win64 | Platform::Aarch64Linux => vec![build.cross(platform.targets()[0], false)?],
         Platform::Darwin64 => platform
             .targets()
             .iter()
@@ -334,5 +370,7 @@ mod tests {
         assert_eq!(Platform::select(&[]).unwrap(), Platform::ALL);
         assert_eq!(Platform::select(&names(&["win64", "linux64", "win64"])).unwrap(), [Platform::Win64, Platform::Linux64]);
         assert!(Platform::select(&names(&["linux64", "mac"])).unwrap_err().to_string().contains("unknown platform \"mac\""));
+        assert!(Platform::select(&names(&["aarch64-linux"])).unwrap_err().to_string().contains("FMI 3.0 only"));
+        assert_eq!(Platform::select(&names(&["aarch64-linux", "linux64"])).unwrap(), [Platform::Aarch64Linux, Platform::Linux64]);
     }
 }

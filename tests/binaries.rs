@@ -1,5 +1,6 @@
-//! The three platform binaries of every packaged FMU, read with the `object` crate: each
-//! exports exactly the FMI 2.0 and 3.0 functions; the win64 DLL needs only DLLs that Windows has; the
+//! The platform binaries of every packaged FMU, read with the `object` crate: each exports
+//! exactly the FMI 2.0 and 3.0 functions; the FMI 3.0 edition has one folder per architecture
+//! and system, aarch64-linux among them; the win64 DLL needs only DLLs that Windows has; the
 //! darwin64 file is universal (x86_64 and arm64), names itself `@rpath/<model>.dylib`, needs
 //! macOS 11.0 and only system libraries, and the page hashes of its code signatures match its
 //! bytes (macOS loads no arm64 code whose signature does not). darwin64 binaries cannot run
@@ -25,15 +26,48 @@ fn exports(image: &[u8]) -> BTreeSet<String> {
     file.exports().unwrap().map(|e| String::from_utf8_lossy(e.unwrap().name().name().expect("exported by name")).into_owned()).collect()
 }
 
+/// The binaries in the FMU at `path` against the `(folder, extension)` pairs expected.
+fn assert_binaries(model: &str, path: &std::path::Path, platforms: &[(&str, &str)]) {
+    let archive = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    let binaries: BTreeSet<String> = archive.file_names().map(|n| n.unwrap().into_owned()).filter(|n| n.starts_with("binaries/")).collect();
+    let expected: BTreeSet<String> = platforms.iter().map(|(p, e)| format!("binaries/{p}/{model}.{e}")).collect();
+    assert_eq!(binaries, expected, "{}", path.display());
+}
+
 #[test]
 fn every_fmu_holds_a_binary_for_each_platform_and_no_other() {
     for model in models() {
-        let archive = zip::ZipArchive::new(std::fs::File::open(fmu(model)).unwrap()).unwrap();
-        let binaries: BTreeSet<String> =
-            archive.file_names().map(|n| n.unwrap().into_owned()).filter(|n| n.starts_with("binaries/")).collect();
-        let expected: BTreeSet<String> =
-            [("darwin64", "dylib"), ("linux64", "so"), ("win64", "dll")].iter().map(|(p, e)| format!("binaries/{p}/{model}.{e}")).collect();
-        assert_eq!(binaries, expected, "{model}");
+        assert_binaries(model, &fmu(model), &[("darwin64", "dylib"), ("linux64", "so"), ("win64", "dll")]);
+    }
+}
+
+#[test]
+fn every_fmi3_fmu_holds_a_binary_for_each_architecture_and_system_and_no_other() {
+    let platforms = [
+        ("aarch64-darwin", "dylib"),
+        ("aarch64-linux", "so"),
+        ("x86_64-darwin", "dylib"),
+        ("x86_64-linux", "so"),
+        ("x86_64-windows", "dll"),
+    ];
+    for model in models() {
+        assert_binaries(model, &fmu3(model), &platforms);
+    }
+}
+
+#[test]
+fn aarch64_linux_is_an_arm64_library_that_exports_exactly_the_fmi_functions() {
+    for model in models() {
+        let so = fmi3_entry(model, &format!("binaries/aarch64-linux/{model}.so"));
+        let file = object::File::parse(&*so).unwrap();
+        assert_eq!(file.architecture(), object::Architecture::Aarch64, "{model}");
+        assert_eq!(file.kind(), ObjectKind::Dynamic, "{model}");
+        assert_eq!(exports(&so), fmi_set(""), "{model}");
+        // The FMI 3.0 x86_64-linux library is the FMI 2.0 linux64 one.
+        assert_eq!(
+            fmi3_entry(model, &format!("binaries/x86_64-linux/{model}.so")),
+            fmu_entry(model, &format!("binaries/linux64/{model}.so"))
+        );
     }
 }
 

@@ -4,8 +4,8 @@
 # rustfmt, clippy on the libraries and binaries (the function-length limit of clippy.toml as an
 # error), the file-length limit (tools/check-layout.sh) and the core crate's tests. Then it
 # installs what the rest needs: Debian's libclang-dev (bindgen, for the fmi crate the Rust
-# tests use), libtbb12 (for ecospy), valgrind and wine (to run the win64 binaries); the
-# cross-build tools (tools/install-cross.sh); a wine prefix with a Windows CPython and fmpy
+# tests use), libtbb12 (for ecospy), valgrind, qemu-user (to run the aarch64-linux binaries)
+# and wine (to run the win64 binaries); the cross-build tools (tools/install-cross.sh); a wine prefix with a Windows CPython and fmpy
 # (tools/wine-prefix.sh, tools/wine-python.sh); a Python venv with fmpy, scipy and the other
 # importers; and fmi-sim from crates.io. Then it builds every FMU into fmu/ (FMI 3.0 editions
 # into fmu/fmi3/) and runs both suites against the packaged FMUs.
@@ -34,10 +34,15 @@ if [ ${#missing[@]} -gt 0 ]; then
     apt-get update -qq
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
-if ! dpkg -s wine64 >/dev/null 2>&1; then
-    echo "== installing wine"
+# Without their recommends: wine's would pull in a desktop, qemu-user's registers binfmt handlers.
+lean=()
+for package in wine wine64 qemu-user; do
+    dpkg -s "$package" >/dev/null 2>&1 || lean+=("$package")
+done
+if [ ${#lean[@]} -gt 0 ]; then
+    echo "== installing ${lean[*]}"
     apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends wine wine64 >/dev/null
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${lean[@]}" >/dev/null
 fi
 tools/install-cross.sh
 tools/wine-prefix.sh

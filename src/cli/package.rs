@@ -24,7 +24,8 @@ pub struct PackageArgs {
     #[arg(long = "model", value_name = "FILE")]
     files: Vec<PathBuf>,
     /// Platforms to build binaries for (comma-separated; default all): linux64, win64,
-    /// darwin64. A subset is for quick local builds: a shipped FMU carries all three.
+    /// darwin64, aarch64-linux (FMI 3.0 editions only). A subset is for quick local builds: a
+    /// shipped FMU carries them all.
     #[arg(long = "platform", value_name = "PLATFORM", value_delimiter = ',')]
     platforms: Vec<String>,
     /// Print nothing but errors.

@@ -286,10 +286,24 @@ pub fn fmu(model: &str) -> PathBuf {
     fmu_dir().join(format!("{model}.fmu"))
 }
 
+/// The FMI 3.0 edition of a packaged FMU.
+pub fn fmu3(model: &str) -> PathBuf {
+    fmu_dir().join("fmi3").join(format!("{model}.fmu"))
+}
+
 /// Reads one entry of a packaged FMU.
 pub fn fmu_entry(model: &str, entry: &str) -> Vec<u8> {
-    let mut archive = zip::ZipArchive::new(std::fs::File::open(fmu(model)).unwrap()).unwrap();
-    let mut file = archive.by_name(entry).unwrap_or_else(|_| panic!("{model}.fmu has no {entry}"));
+    archive_entry(&fmu(model), entry)
+}
+
+/// Reads one entry of the FMI 3.0 edition of a packaged FMU.
+pub fn fmi3_entry(model: &str, entry: &str) -> Vec<u8> {
+    archive_entry(&fmu3(model), entry)
+}
+
+fn archive_entry(path: &Path, entry: &str) -> Vec<u8> {
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    let mut file = archive.by_name(entry).unwrap_or_else(|_| panic!("{} has no {entry}", path.display()));
     let mut bytes = Vec::new();
     std::io::Read::read_to_end(&mut file, &mut bytes).unwrap();
     bytes

@@ -1,17 +1,22 @@
-//! The win64 binary, run under wine, against the linux64 binary run natively: one C driver
-//! (tests/driver/fmi2_driver.c), built with gcc and with mingw-w64, makes the same FMI calls on
+//! The win64 binary run under wine and the aarch64-linux binary run under qemu-aarch64, each
+//! against the linux64 binary run natively: one C driver (tests/driver/fmi2_driver.c), built
+//! with gcc, with mingw-w64 and with Debian's aarch64 cross gcc, makes the same FMI calls on
 //! each (Co-Simulation and Model Exchange, tunable parameters, input and output derivatives,
 //! directional derivatives, FMU states and their serialization, and error paths: a wrong GUID,
 //! non-physical and non-finite values, unknown references, NULL arrays, calls out of order or
-//! of the other interface, a corrupted state), and the two transcripts — every status, every
-//! real as its bits, every log message — must be byte for byte the same.
+//! of the other interface, a corrupted state), and the transcripts — every status, every real
+//! as its bits, every log message — must be byte for byte the same.
+//!
+//! The aarch64 library is the FMI 3.0 edition's `binaries/aarch64-linux/` (FMI 2.0 names no
+//! arm64 platform); it is the same library as every platform's, with the `fmi2*` functions the
+//! driver calls, so it runs here with the FMI 2.0 edition's resources and GUID.
 
 mod common;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::sync::OnceLock;
+use std::sync::Mutex;
 
 use common::*;
 use fmi::fmi2::schema::{Causality, Fmi2ModelDescription, ScalarVariableElement, Variability};
@@ -26,20 +31,65 @@ fn run(command: &mut Command) -> Vec<u8> {
     output.stdout
 }
 
-/// The driver built for Linux and for Windows, and the wine prefix, once per test binary.
-fn drivers() -> &'static (PathBuf, PathBuf) {
-    static DRIVERS: OnceLock<(PathBuf, PathBuf)> = OnceLock::new();
-    DRIVERS.get_or_init(|| {
+/// Where a library runs, and how its driver is built and started.
+#[derive(Clone, Copy, PartialEq)]
+enum Host {
+    Native,
+    Wine,
+    Qemu,
+}
+
+impl Host {
+    fn name(self) -> &'static str {
+        match self {
+            Host::Native => "linux64",
+            Host::Wine => "win64 under wine",
+            Host::Qemu => "aarch64-linux under qemu",
+        }
+    }
+
+    /// The communication steps of the call sequence: fewer under qemu, which emulates floating
+    /// point in software (15 to 30 times slower here; the nonlinear full car's 240 steps, a
+    /// discretization for each new region and step size, take 40 s natively).
+    fn steps(self) -> usize {
+        if self == Host::Qemu { 48 } else { 240 }
+    }
+
+    /// The C compiler and the driver's file name.
+    fn compiler(self) -> (&'static str, &'static str) {
+        match self {
+            Host::Native => ("gcc", "fmi2_driver"),
+            Host::Wine => ("x86_64-w64-mingw32-gcc", "fmi2_driver.exe"),
+            Host::Qemu => ("aarch64-linux-gnu-gcc", "fmi2_driver-aarch64"),
+        }
+    }
+}
+
+/// Debian's aarch64 C library, which qemu-aarch64 loads the driver's dependencies from.
+const AARCH64_SYSROOT: &str = "/usr/aarch64-linux-gnu";
+
+/// The driver built for `host` (and, for wine, the wine prefix made), once per test binary.
+fn driver(host: Host) -> PathBuf {
+    static BUILT: Mutex<Vec<u8>> = Mutex::new(Vec::new());
+    let mut built = BUILT.lock().unwrap();
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmi2_driver");
+    let (compiler, file) = host.compiler();
+    let path = dir.join(file);
+    if !built.contains(&(host as u8)) {
         let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/driver/fmi2_driver.c");
-        let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmi2_driver");
         std::fs::create_dir_all(&dir).unwrap();
-        let (linux, windows) = (dir.join("fmi2_driver"), dir.join("fmi2_driver.exe"));
-        let flags = ["-std=c11", "-O2", "-Wall", "-Wextra", "-Werror"];
-        run(Command::new("gcc").args(flags).arg("-o").arg(&linux).arg(&source).arg("-ldl"));
-        run(Command::new("x86_64-w64-mingw32-gcc").args(flags).arg("-o").arg(&windows).arg(&source));
-        run(Command::new(Path::new(env!("CARGO_MANIFEST_DIR")).join("tools/wine-prefix.sh")).env("WINEPREFIX", wine_prefix()));
-        (linux, windows)
-    })
+        let mut command = Command::new(compiler);
+        command.args(["-std=c11", "-O2", "-Wall", "-Wextra", "-Werror", "-o"]).arg(&path).arg(&source);
+        if host != Host::Wine {
+            command.arg("-ldl");
+        }
+        run(&mut command);
+        if host == Host::Wine {
+            run(Command::new(Path::new(env!("CARGO_MANIFEST_DIR")).join("tools/wine-prefix.sh")).env("WINEPREFIX", wine_prefix()));
+        }
+        built.push(host as u8);
+    }
+    path
 }
 
 fn wine_prefix() -> PathBuf {
@@ -152,7 +202,9 @@ fn road(v: &Variables, t: f64) -> Vec<f64> {
         .collect()
 }
 
-fn co_simulation(s: &mut Script, model: &str, v: &Variables, uri: &str, lcg: &mut Lcg) {
+/// `steps` communication steps, with the directional derivatives, the FMU state and a change
+/// of parameter at the same fractions of them for any number.
+fn co_simulation(s: &mut Script, model: &str, v: &Variables, uri: &str, lcg: &mut Lcg, steps: usize) {
     s.simple("version");
     s.call("instantiate", ["wrong-guid", "cs", "{00000000-0000-0000-0000-000000000000}", uri, "1"]);
     s.call("instantiate", [format!("{model}-cs").as_str(), "cs", &v.guid, uri, "0"]);
@@ -176,7 +228,8 @@ fn co_simulation(s: &mut Script, model: &str, v: &Variables, uri: &str, lcg: &mu
     let z_inputs: Vec<u32> = v.road.iter().step_by(2).copied().collect();
     let forces: Vec<u32> = v.inputs.iter().filter(|vr| !v.road.contains(vr)).copied().collect();
     let (mut t, mut saved_t) = (0.0, 0.0);
-    for k in 0..240 {
+    let at = |twelfths: usize| steps * twelfths / 12;
+    for k in 0..steps {
         // A few step sizes over and over: cached discretizations are reused.
         let h = [0.01, 0.005, 0.0125, 0.001][k % 4];
         s.set(&v.road, &road(v, t));
@@ -198,18 +251,18 @@ fn co_simulation(s: &mut Script, model: &str, v: &Variables, uri: &str, lcg: &mu
             s.call("getoutputder", ["1", &v.outputs[0].to_string(), "4"]);
         }
         match k {
-            60 => s.directional(&v.outputs, &v.inputs),
-            80 => {
+            _ if k == at(3) => s.directional(&v.outputs, &v.inputs),
+            _ if k == at(4) => {
                 s.call("getstate", ["0"]);
                 s.call("serialize", ["0"]);
                 saved_t = t;
             }
-            100 => {
+            _ if k == at(5) => {
                 values[0] *= 1.1;
                 s.set(&tunable[..1], &values[..1]);
                 s.get(&v.modal);
             }
-            120 => {
+            _ if k == at(6) => {
                 s.call("setstate", ["0"]);
                 t = saved_t;
                 s.get(&v.outputs);
@@ -278,21 +331,27 @@ fn model_exchange(s: &mut Script, model: &str, v: &Variables, uri: &str, lcg: &m
     s.simple("free");
 }
 
-fn transcript(driver: &Path, library: &Path, script: &[u8], wine: bool) -> String {
-    let mut command = if wine {
-        let mut c = Command::new("wine");
-        c.arg(driver).arg(windows_path(library));
-        c.env("WINEPREFIX", wine_prefix()).env("WINEDEBUG", "-all").env("WINEDLLOVERRIDES", "mscoree=;mshtml=");
-        c
-    } else {
-        let mut c = Command::new(driver);
-        c.arg(library);
-        c
+fn transcript(host: Host, library: &Path, script: &[u8]) -> String {
+    let driver = driver(host);
+    let mut command = match host {
+        Host::Native => Command::new(&driver),
+        Host::Wine => {
+            let mut c = Command::new("wine");
+            c.arg(&driver);
+            c.env("WINEPREFIX", wine_prefix()).env("WINEDEBUG", "-all").env("WINEDLLOVERRIDES", "mscoree=;mshtml=");
+            c
+        }
+        Host::Qemu => {
+            let mut c = Command::new("qemu-aarch64");
+            c.args(["-L", AARCH64_SYSROOT]).arg(&driver);
+            c
+        }
     };
+    command.arg(if host == Host::Wine { windows_path(library) } else { library.display().to_string() });
     let mut child = command.stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     child.stdin.take().unwrap().write_all(script).unwrap();
     let output = child.wait_with_output().unwrap();
-    let side = if wine { "win64 under wine" } else { "linux64" };
+    let side = host.name();
     assert!(output.status.success(), "{side}: the driver failed: {}", String::from_utf8_lossy(&output.stderr));
     String::from_utf8(output.stdout).unwrap_or_else(|e| panic!("{side}: transcript is not UTF-8: {e}"))
 }
@@ -301,49 +360,73 @@ fn count(text: &str, pattern: &str) -> usize {
     text.matches(pattern).count()
 }
 
-fn win64_matches_linux64(model: &str) {
-    let (linux_driver, windows_driver) = drivers();
+/// The linux64 transcript of `model`, checked to have done what the sequence was written for.
+fn linux64_transcript(model: &str, dir: &Path, script: &dyn Fn(&str) -> Vec<u8>, steps: usize) -> String {
+    let native_uri = format!("file://{}", dir.join("resources").display());
+    let linux = transcript(Host::Native, &dir.join(format!("binaries/linux64/{model}.so")), &script(&native_uri));
+    // The sequence did what it was written for, so an empty or broken run cannot pass.
+    assert_eq!(count(&linux, "fmi2Instantiate NULL"), 1, "{linux}");
+    assert_eq!(count(&linux, "fmi2Instantiate instance"), 2);
+    assert!(count(&linux, "fmi2DoStep 0\n") >= steps, "{linux}");
+    assert!(count(&linux, " 3 logStatusError: ") >= 15, "{linux}");
+    assert!(count(&linux, "logCalls: fmi2DoStep(") >= steps);
+    assert!(count(&linux, "fmi2SerializeFMUstate 0 ") == 1 && count(&linux, "fmi2DeSerializeFMUstate 0") == 1);
+    assert_eq!(count(&linux, "fmi2DeSerializeFMUstate 3"), 2);
+    let values: std::collections::BTreeSet<&str> = linux.lines().filter(|l| l.starts_with("fmi2GetReal 0 ")).collect();
+    assert!(values.len() > steps * 5 / 6, "outputs should change from step to step");
+    linux
+}
+
+fn assert_same(model: &str, host: Host, linux: &str, other: &str) {
+    if let Some((line, (l, o))) = linux.lines().zip(other.lines()).enumerate().find(|(_, (l, o))| l != o) {
+        panic!("{model}: line {} differs\n linux64: {l}\n {}: {o}", line + 1, host.name());
+    }
+    assert_eq!(linux.len(), other.len(), "{model}: one transcript is longer");
+}
+
+/// Runs the call sequence of `model` on linux64 and on `host`, and compares.
+fn matches_linux64(model: &str, host: Host) {
     // The whole FMU unpacked, as an importer does: the resource location is its resources/.
-    let dir = common::scratch_dir(&format!("wine-{model}"));
+    let dir = common::scratch_dir(&format!("platforms-{model}-{}", host.compiler().1));
     zip::ZipArchive::new(std::fs::File::open(fmu(model)).unwrap()).unwrap().extract(&dir).unwrap();
     let resources = dir.join("resources");
     let v = variables(model);
     let script = |uri: &str| {
         let mut s = Script::default();
-        co_simulation(&mut s, model, &v, uri, &mut Lcg(7));
+        co_simulation(&mut s, model, &v, uri, &mut Lcg(7), host.steps());
         model_exchange(&mut s, model, &v, uri, &mut Lcg(11));
         s.0.join("\n").into_bytes()
     };
+    let linux = linux64_transcript(model, &dir, &script, host.steps());
     let native_uri = format!("file://{}", resources.display());
-    let wine_uri = format!("file:///{}", windows_path(&resources).replace('\\', "/"));
-    let linux = transcript(linux_driver, &dir.join(format!("binaries/linux64/{model}.so")), &script(&native_uri), false);
-    let windows = transcript(windows_driver, &dir.join(format!("binaries/win64/{model}.dll")), &script(&wine_uri), true);
+    let other = if host == Host::Wine {
+        // The resource location is the one input that differs by construction; a message that
+        // quotes it, or the resource file in it, is compared with the native location put back.
+        let wine_uri = format!("file:///{}", windows_path(&resources).replace('\\', "/"));
+        let windows = transcript(host, &dir.join(format!("binaries/win64/{model}.dll")), &script(&wine_uri));
+        let resource_file = resources.join("model.toml");
+        windows.replace(&wine_uri, &native_uri).replace(&windows_path(&resource_file), &resource_file.display().to_string())
+    } else {
+        let entry = format!("binaries/aarch64-linux/{model}.so");
+        let library = dir.join(&entry);
+        std::fs::create_dir_all(library.parent().unwrap()).unwrap();
+        std::fs::write(&library, fmi3_entry(model, &entry)).unwrap();
+        transcript(host, &library, &script(&native_uri))
+    };
+    assert_same(model, host, &linux, &other);
     std::fs::remove_dir_all(&dir).unwrap();
-
-    // The sequence did what it was written for, so an empty or broken run cannot pass.
-    assert_eq!(count(&linux, "fmi2Instantiate NULL"), 1, "{linux}");
-    assert_eq!(count(&linux, "fmi2Instantiate instance"), 2);
-    assert!(count(&linux, "fmi2DoStep 0\n") >= 240, "{linux}");
-    assert!(count(&linux, " 3 logStatusError: ") >= 15, "{linux}");
-    assert!(count(&linux, "logCalls: fmi2DoStep(") >= 240);
-    assert!(count(&linux, "fmi2SerializeFMUstate 0 ") == 1 && count(&linux, "fmi2DeSerializeFMUstate 0") == 1);
-    assert_eq!(count(&linux, "fmi2DeSerializeFMUstate 3"), 2);
-    let values: std::collections::BTreeSet<&str> = linux.lines().filter(|l| l.starts_with("fmi2GetReal 0 ")).collect();
-    assert!(values.len() > 200, "outputs should change from step to step");
-
-    // The resource location is the one input that differs by construction; a message that
-    // quotes it, or the resource file in it, is compared with the native location put back.
-    let resource_file = resources.join("model.toml");
-    let windows = windows.replace(&wine_uri, &native_uri).replace(&windows_path(&resource_file), &resource_file.display().to_string());
-    if let Some((line, (l, w))) = linux.lines().zip(windows.lines()).enumerate().find(|(_, (l, w))| l != w) {
-        panic!("{model}: line {} differs\n linux64: {l}\n   win64: {w}", line + 1);
-    }
-    assert_eq!(linux.len(), windows.len(), "{model}: one transcript is longer");
 }
 
 #[test]
 fn every_model_on_win64_matches_linux64_bit_for_bit() {
     for model in models() {
-        win64_matches_linux64(model);
+        matches_linux64(model, Host::Wine);
+    }
+}
+
+#[test]
+fn every_model_on_aarch64_linux_matches_linux64_bit_for_bit() {
+    for model in models() {
+        matches_linux64(model, Host::Qemu);
     }
 }
