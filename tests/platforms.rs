@@ -183,6 +183,15 @@ impl Script {
         self.call("step", [hex(t), hex(h), "1".into()]);
     }
 
+    /// From instantiated to Continuous-Time Mode, with no stop time.
+    fn initialize_model_exchange(&mut self) {
+        self.call("setup", ["0".into(), hex(0.0), hex(0.0), "0".into(), hex(0.0)]);
+        self.simple("enter");
+        self.simple("exit");
+        self.simple("newdiscrete");
+        self.simple("ctmode");
+    }
+
     fn directional(&mut self, unknowns: &[u32], knowns: &[u32]) {
         let mut args = Script::list(unknowns);
         args.extend(Script::list(knowns));
@@ -299,11 +308,7 @@ fn co_simulation(s: &mut Script, model: &str, v: &Variables, uri: &str, lcg: &mu
 fn model_exchange(s: &mut Script, model: &str, v: &Variables, uri: &str, lcg: &mut Lcg) {
     let n = v.derivatives.len();
     s.call("instantiate", [format!("{model}-me").as_str(), "me", &v.guid, uri, "1"]);
-    s.call("setup", ["0".into(), hex(0.0), hex(0.0), "0".into(), hex(0.0)]);
-    s.simple("enter");
-    s.simple("exit");
-    s.simple("newdiscrete");
-    s.simple("ctmode");
+    s.initialize_model_exchange();
     for k in 0..20 {
         let t = 0.05 * k as f64;
         s.call("settime", [hex(t)]);
@@ -377,28 +382,43 @@ fn linux64_transcript(model: &str, dir: &Path, script: &dyn Fn(&str) -> Vec<u8>,
     linux
 }
 
-fn assert_same(model: &str, host: Host, linux: &str, other: &str) {
+fn assert_same(model: &str, host: Host, linux: &str, other: &str, dir: &Path) {
     if let Some((line, (l, o))) = linux.lines().zip(other.lines()).enumerate().find(|(_, (l, o))| l != o) {
-        panic!("{model}: line {} differs\n linux64: {l}\n {}: {o}", line + 1, host.name());
+        panic!("{model}: line {} differs (both transcripts are in {})\n linux64: {l}\n {}: {o}", line + 1, dir.display(), host.name());
     }
     assert_eq!(linux.len(), other.len(), "{model}: one transcript is longer");
 }
 
-/// Runs the call sequence of `model` on linux64 and on `host`, and compares.
+/// Runs the call sequence of `model` on linux64 and on `host`, and compares: a car's
+/// ([`co_simulation`], [`model_exchange`]), or another unit's ([`unit_sequence`]).
 fn matches_linux64(model: &str, host: Host) {
     // The whole FMU unpacked, as an importer does: the resource location is its resources/.
     let dir = common::scratch_dir(&format!("platforms-{model}-{}", host.compiler().1));
     zip::ZipArchive::new(std::fs::File::open(fmu(model)).unwrap()).unwrap().extract(&dir).unwrap();
     let resources = dir.join("resources");
-    let v = variables(model);
+    let car = models().contains(&model);
     let script = |uri: &str| {
         let mut s = Script::default();
-        co_simulation(&mut s, model, &v, uri, &mut Lcg(7), host.steps());
-        model_exchange(&mut s, model, &v, uri, &mut Lcg(11));
+        if car {
+            let v = variables(model);
+            co_simulation(&mut s, model, &v, uri, &mut Lcg(7), host.steps());
+            model_exchange(&mut s, model, &v, uri, &mut Lcg(11));
+        } else {
+            unit_sequence(&mut s, model, uri, &mut Lcg(13), host);
+        }
         s.0.join("\n").into_bytes()
     };
-    let linux = linux64_transcript(model, &dir, &script, host.steps());
+    if !car {
+        std::fs::write(resources.join(MEASURED_ROAD), measured_road()).unwrap();
+    }
     let native_uri = format!("file://{}", resources.display());
+    let linux = if car {
+        linux64_transcript(model, &dir, &script, host.steps())
+    } else {
+        let linux = transcript(Host::Native, &dir.join(format!("binaries/linux64/{model}.so")), &script(&native_uri));
+        check_unit_transcript(model, &linux, host);
+        linux
+    };
     let other = if host == Host::Wine {
         // The resource location is the one input that differs by construction; a message that
         // quotes it, or the resource file in it, is compared with the native location put back.
@@ -413,20 +433,183 @@ fn matches_linux64(model: &str, host: Host) {
         std::fs::write(&library, fmi3_entry(model, &entry)).unwrap();
         transcript(host, &library, &script(&native_uri))
     };
-    assert_same(model, host, &linux, &other);
+    // Kept where a comparison fails, to be read side by side.
+    std::fs::write(dir.join("linux64.txt"), &linux).unwrap();
+    std::fs::write(dir.join("other.txt"), &other).unwrap();
+    assert_same(model, host, &linux, &other, &dir);
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The units that are not cars, each with the settings of its discrete parameters to run on
+/// `host`. The random roads (profile 2) are left out on win64: their inverse FFT's twiddle
+/// factors come from the platform's C library (rustfft calls `f64::sin` and `cos`), whose last
+/// bits differ on Windows, so a few samples of the profile differ by an ulp or so there.
+fn other_units(host: Host) -> Vec<(&'static str, Vec<Settings>)> {
+    use Setting::*;
+    let mut road = vec![
+        vec![("profile", Integer(1))],
+        vec![("profile", Integer(3)), ("bump.distance", Real(1.0))],
+        vec![("profile", Integer(4)), ("file", Text(MEASURED_ROAD))],
+    ];
+    if host != Host::Wine {
+        road.push(vec![("profile", Integer(2)), ("iso8608.class", Integer(5)), ("seed", Integer(7)), ("tracks", Integer(3))]);
+        road.push(vec![("profile", Integer(2)), ("seed", Integer(3)), ("tracks", Integer(2))]);
+    }
+    let controller = (0..=4).map(|law| vec![("law", Integer(law))]).collect();
+    vec![("Road", road), ("SuspensionController", controller)]
+}
+
+/// Parameters set by name before a run.
+type Settings = Vec<(&'static str, Setting)>;
+
+#[derive(Clone, Copy)]
+enum Setting {
+    Integer(i32),
+    Real(f64),
+    Text(&'static str),
+}
+
+/// A measured road for the Road unit, in its resources folder: left and right tracks.
+const MEASURED_ROAD: &str = "measured-road.csv";
+
+fn measured_road() -> String {
+    let mut csv = String::from("distance,left,right\n");
+    for i in 0..=400 {
+        let x = 0.25 * i as f64;
+        csv += &format!("{x},{:.6},{:.6}\n", 0.01 * (0.7 * x).sin(), 0.008 * (0.9 * x + 1.0).sin());
+    }
+    csv
+}
+
+/// A variable's name, value reference, causality and, if it is a Real, which variable it is
+/// the derivative of.
+type UnitVariable = (String, u32, Causality, Option<Option<u32>>);
+
+/// Every variable of a unit, and its GUID.
+fn unit_variables(model: &str) -> (String, Vec<UnitVariable>) {
+    let xml = String::from_utf8(fmu_entry(model, "modelDescription.xml")).unwrap();
+    let md: Fmi2ModelDescription = fmi::schema::deserialize(&xml).unwrap();
+    let all = md.get_model_variables().map(|v| {
+        let real = match &v.elem {
+            ScalarVariableElement::Real(r) => Some(r.derivative),
+            _ => None,
+        };
+        (v.name.clone(), v.value_reference, v.causality.clone(), real)
+    });
+    (md.guid.clone(), all.collect())
+}
+
+/// A unit that is not a car: for each setting of its discrete parameters, a Co-Simulation run
+/// with inputs (and their derivatives) moving, outputs and their derivatives read, directional
+/// derivatives, and an FMU state taken, serialized, restored and deserialized; then a Model
+/// Exchange run that sets its states and reads its derivatives.
+fn unit_sequence(s: &mut Script, model: &str, uri: &str, lcg: &mut Lcg, host: Host) {
+    let (guid, variables) = unit_variables(model);
+    let vr = |name: &str| variables.iter().find(|v| v.0 == name).unwrap_or_else(|| panic!("{model} has no {name}")).1;
+    let reals =
+        |causality: Causality| -> Vec<u32> { variables.iter().filter(|v| v.2 == causality && v.3.is_some()).map(|v| v.1).collect() };
+    let (inputs, outputs) = (reals(Causality::Input), reals(Causality::Output));
+    let input_values = |lcg: &mut Lcg| -> Vec<f64> { inputs.iter().map(|_| lcg.between(0.5, 30.0)).collect() };
+    let runs = other_units(host).into_iter().find(|u| u.0 == model).unwrap().1;
+    let apply = |s: &mut Script, settings: &[(&str, Setting)]| {
+        for (name, setting) in settings {
+            match setting {
+                Setting::Integer(i) => s.call("setinteger", ["1".to_string(), vr(name).to_string(), i.to_string()]),
+                Setting::Real(x) => s.set(&[vr(name)], &[*x]),
+                Setting::Text(text) => s.call("setstring", ["1".to_string(), vr(name).to_string(), text.to_string()]),
+            }
+        }
+    };
+    for (k, settings) in runs.iter().enumerate() {
+        s.call("instantiate", [format!("{model}-cs-{k}").as_str(), "cs", &guid, uri, "1"]);
+        s.call("debug", ["1", "1", "logAll"]);
+        apply(s, settings);
+        s.call("setup", ["0".into(), hex(0.0), hex(0.0), "0".into(), hex(0.0)]);
+        s.simple("enter");
+        s.simple("exit");
+        s.get(&outputs);
+        let (mut t, mut saved_t) = (0.0, 0.0);
+        for step in 0..40 {
+            let h = [0.01, 0.02, 0.005][step % 3];
+            s.set(&inputs, &input_values(lcg));
+            if step % 4 == 1 {
+                let mut args = Script::list(&inputs);
+                args.extend(inputs.iter().map(|_| "1".to_string()));
+                args.extend(inputs.iter().map(|_| hex(lcg.between(-2.0, 2.0))));
+                s.call("setinputder", args);
+            }
+            s.step(t, h);
+            t += h;
+            s.get(&outputs);
+            match step {
+                7 => {
+                    let mut args = Script::list(&outputs);
+                    args.extend(outputs.iter().map(|_| "1".to_string()));
+                    s.call("getoutputder", args);
+                    s.directional(&outputs, &inputs);
+                }
+                15 => {
+                    s.call("getstate", ["0"]);
+                    s.call("serialize", ["0"]);
+                    saved_t = t;
+                }
+                25 => {
+                    s.call("setstate", ["0"]);
+                    t = saved_t;
+                    s.get(&outputs);
+                    s.call("deserialize", ["1", "-1"]);
+                    s.call("setstate", ["1"]);
+                    s.get(&outputs);
+                    s.call("freestate", ["0"]);
+                    s.call("freestate", ["1"]);
+                }
+                _ => {}
+            }
+        }
+        s.simple("terminate");
+        s.simple("free");
+    }
+    let derivatives: Vec<u32> = variables.iter().filter(|v| matches!(v.3, Some(Some(_)))).map(|v| v.1).collect();
+    let n = derivatives.len();
+    // Model Exchange with the first setting (the unit's defaults may be a random road).
+    s.call("instantiate", [format!("{model}-me").as_str(), "me", &guid, uri, "1"]);
+    apply(s, &runs[0]);
+    s.initialize_model_exchange();
+    for k in 0..10 {
+        s.call("settime", [hex(0.1 * k as f64)]);
+        let mut states = vec![n.to_string()];
+        states.extend((0..n).map(|_| hex(lcg.between(0.0, 50.0))));
+        s.call("setstates", states);
+        s.set(&inputs, &input_values(lcg));
+        s.call("getderivatives", [n]);
+        s.get(&outputs);
+        s.call("completed", ["1"]);
+    }
+    s.simple("terminate");
+    s.simple("free");
+}
+
+/// A unit's linux64 transcript did what its sequence was written for.
+fn check_unit_transcript(model: &str, linux: &str, host: Host) {
+    let runs = other_units(host).into_iter().find(|u| u.0 == model).unwrap().1.len();
+    assert_eq!(count(linux, "fmi2Instantiate instance"), runs + 1, "{linux}");
+    assert_eq!(count(linux, "fmi2DoStep 0\n"), 40 * runs, "{linux}");
+    assert_eq!(count(linux, "fmi2SetFMUstate 0\n"), 2 * runs, "{linux}");
+    assert_eq!(count(linux, " 3 logStatusError: "), 0, "{linux}");
+    let values: std::collections::BTreeSet<&str> = linux.lines().filter(|l| l.starts_with("fmi2GetReal 0 ")).collect();
+    assert!(values.len() > 30 * runs, "{model}: outputs should change from step to step");
 }
 
 #[test]
 fn every_model_on_win64_matches_linux64_bit_for_bit() {
-    for model in models() {
+    for model in models().into_iter().chain(other_units(Host::Wine).into_iter().map(|u| u.0)) {
         matches_linux64(model, Host::Wine);
     }
 }
 
 #[test]
 fn every_model_on_aarch64_linux_matches_linux64_bit_for_bit() {
-    for model in models() {
+    for model in models().into_iter().chain(other_units(Host::Qemu).into_iter().map(|u| u.0)) {
         matches_linux64(model, Host::Qemu);
     }
 }

@@ -17,6 +17,9 @@
 use std::f64::consts::PI;
 
 /// `ρ(n)` for tracks `width` apart on an isotropic surface whose profiles have waviness `w`.
+/// Every function here is the pure-Rust `libm`'s, so that each platform's library draws the
+/// same right track to the bit (the platform's C library, which `f64::powf` and the special
+/// function crates call, rounds differently on Windows).
 pub fn isotropic(n: f64, width: f64, waviness: f64) -> f64 {
     let x = 2.0 * PI * n.abs() * width;
     let nu = 0.5 * waviness;
@@ -27,8 +30,32 @@ pub fn isotropic(n: f64, width: f64, waviness: f64) -> f64 {
     if x > 600.0 {
         return 0.0;
     }
-    let (_, k, _, _) = puruspe::besselik(nu, x);
-    2.0 / puruspe::gamma(nu) * (0.5 * x).powf(nu) * k
+    2.0 / libm::tgamma(nu) * libm::pow(0.5 * x, nu) * libm::exp(-x) * scaled_bessel_k(nu, x)
+}
+
+/// `e^x K_ν(x) = ∫₀^∞ e^{-x (cosh t - 1)} cosh(ν t) dt` for `x > 0`, by the trapezoidal rule,
+/// which for this integrand, even and analytic in the strip `|Im t| < π/2`, converges
+/// geometrically in `1/h`: with `h ≤ 0.2` the error is below `e^{-2π·1.4/h} ≈ 1e-19` of the
+/// value where `x` is small, and with `h ≤ 0.6/√x` below `e^{-2π²/(h² x)} ≈ 1e-24` where the
+/// integrand narrows to a Gaussian of width `1/√x`. `cosh t - 1` is `2 sinh²(t/2)`, without
+/// cancellation. The sum stops past the integrand's peak (`x sinh t = ν`) once a term no longer
+/// moves it.
+fn scaled_bessel_k(nu: f64, x: f64) -> f64 {
+    let h = 0.2f64.min(0.6 / x.sqrt());
+    let integrand = |t: f64| {
+        let s = libm::sinh(0.5 * t);
+        libm::exp(-2.0 * x * s * s) * libm::cosh(nu * t)
+    };
+    let mut sum = 0.5 * integrand(0.0);
+    for k in 1.. {
+        let t = k as f64 * h;
+        let term = integrand(t);
+        sum += term;
+        if x * libm::sinh(t) > nu && term <= sum * f64::EPSILON * 1e-3 {
+            break;
+        }
+    }
+    h * sum
 }
 
 #[cfg(test)]
@@ -56,6 +83,26 @@ mod tests {
                 let n = x / (2.0 * PI * 1.45);
                 let got = isotropic(n, 1.45, 2.0 * nu);
                 assert!((got - expected).abs() <= bound + 1e-12, "nu {nu}, x {x}: {got} vs {expected} ± {bound}");
+            }
+        }
+    }
+
+    /// Far out, `e^x K_ν(x)` is its asymptotic series `√(π/2x) Σ a_k(ν) / x^k` (Abramowitz and
+    /// Stegun 9.7.2), whose terms at `x ≥ 100` fall below 1e-17 within eight.
+    #[test]
+    fn far_out_the_integral_is_the_asymptotic_series() {
+        for nu in [0.5, 1.0, 1.25, 2.5] {
+            for x in [100.0, 250.0, 599.0] {
+                let mu = 4.0 * nu * nu;
+                let (mut term, mut series) = (1.0, 1.0);
+                for k in 1..=8 {
+                    let odd = (2 * k - 1) as f64;
+                    term *= (mu - odd * odd) / (k as f64 * 8.0 * x);
+                    series += term;
+                }
+                let expected = (PI / (2.0 * x)).sqrt() * series;
+                let got = scaled_bessel_k(nu, x);
+                assert!((got / expected - 1.0).abs() < 4e-15, "nu {nu}, x {x}: {got} vs {expected}");
             }
         }
     }
