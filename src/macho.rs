@@ -322,9 +322,6 @@ pub fn keep_exports(image: &mut [u8], keep: impl Fn(&str) -> bool) -> Result<usi
     Ok(all.len() - kept.len())
 }
 
-/// Recomputes the page hashes of every code directory in an image's embedded signature, as
-/// `codesign` would after the image changed; an unsigned image is left as it is. Only the
-/// hashes change, so an ad-hoc (linker) signature stays what it was.
 /// Sets the image's UUID from its content, as Apple's linker does and zig's does not (its
 /// UUID differs from build to build of the same code): the first 16 bytes of the SHA-256 of the
 /// image up to its code signature with the UUID zeroed, marked as a name-based UUID (RFC 4122
@@ -347,6 +344,9 @@ pub fn set_content_uuid(image: &mut [u8]) -> Result<()> {
     Ok(())
 }
 
+/// Recomputes the page hashes of every code directory in an image's embedded signature, as
+/// `codesign` would after the image changed; an unsigned image is left as it is. Only the
+/// hashes change, so an ad-hoc (linker) signature stays what it was.
 pub fn update_code_signature(image: &mut [u8]) -> Result<()> {
     let Some(command) = find(image, &[LC_CODE_SIGNATURE])? else { return Ok(()) };
     let base = u32_le(image, command.at + 8)? as usize;

@@ -116,6 +116,9 @@ impl Library {
     /// architecture and system (`x86_64-darwin` and `aarch64-darwin` apart). A Mac binary
     /// names itself `@rpath/<identifier>.dylib`, as a library linked under that name would.
     pub fn binaries(&self, identifier: &str, edition: Edition) -> Result<Vec<Binary>> {
+        if edition == Edition::Fmi2 && !self.platform.in_fmi2() {
+            return Ok(Vec::new());
+        }
         let suffix = match self.platform.extension() {
             "so" => ".so",
             "dll" => ".dll",
@@ -135,7 +138,6 @@ impl Library {
             self.images.clone()
         };
         Ok(match edition {
-            Edition::Fmi2 if !self.platform.in_fmi2() => Vec::new(),
             Edition::Fmi2 if self.platform == Platform::Darwin64 => {
                 vec![Binary {
                     folder: self.platform.folder().into(),

@@ -365,21 +365,18 @@ fn count(text: &str, pattern: &str) -> usize {
     text.matches(pattern).count()
 }
 
-/// The linux64 transcript of `model`, checked to have done what the sequence was written for.
-fn linux64_transcript(model: &str, dir: &Path, script: &dyn Fn(&str) -> Vec<u8>, steps: usize) -> String {
-    let native_uri = format!("file://{}", dir.join("resources").display());
-    let linux = transcript(Host::Native, &dir.join(format!("binaries/linux64/{model}.so")), &script(&native_uri));
-    // The sequence did what it was written for, so an empty or broken run cannot pass.
-    assert_eq!(count(&linux, "fmi2Instantiate NULL"), 1, "{linux}");
-    assert_eq!(count(&linux, "fmi2Instantiate instance"), 2);
-    assert!(count(&linux, "fmi2DoStep 0\n") >= steps, "{linux}");
-    assert!(count(&linux, " 3 logStatusError: ") >= 15, "{linux}");
-    assert!(count(&linux, "logCalls: fmi2DoStep(") >= steps);
-    assert!(count(&linux, "fmi2SerializeFMUstate 0 ") == 1 && count(&linux, "fmi2DeSerializeFMUstate 0") == 1);
-    assert_eq!(count(&linux, "fmi2DeSerializeFMUstate 3"), 2);
+/// A car's linux64 transcript did what its sequence was written for, so that an empty or
+/// broken run cannot pass.
+fn check_car_transcript(linux: &str, steps: usize) {
+    assert_eq!(count(linux, "fmi2Instantiate NULL"), 1, "{linux}");
+    assert_eq!(count(linux, "fmi2Instantiate instance"), 2);
+    assert!(count(linux, "fmi2DoStep 0\n") >= steps, "{linux}");
+    assert!(count(linux, " 3 logStatusError: ") >= 15, "{linux}");
+    assert!(count(linux, "logCalls: fmi2DoStep(") >= steps);
+    assert!(count(linux, "fmi2SerializeFMUstate 0 ") == 1 && count(linux, "fmi2DeSerializeFMUstate 0") == 1);
+    assert_eq!(count(linux, "fmi2DeSerializeFMUstate 3"), 2);
     let values: std::collections::BTreeSet<&str> = linux.lines().filter(|l| l.starts_with("fmi2GetReal 0 ")).collect();
     assert!(values.len() > steps * 5 / 6, "outputs should change from step to step");
-    linux
 }
 
 fn assert_same(model: &str, host: Host, linux: &str, other: &str, dir: &Path) {
@@ -412,13 +409,12 @@ fn matches_linux64(model: &str, host: Host) {
         std::fs::write(resources.join(MEASURED_ROAD), measured_road()).unwrap();
     }
     let native_uri = format!("file://{}", resources.display());
-    let linux = if car {
-        linux64_transcript(model, &dir, &script, host.steps())
+    let linux = transcript(Host::Native, &dir.join(format!("binaries/linux64/{model}.so")), &script(&native_uri));
+    if car {
+        check_car_transcript(&linux, host.steps());
     } else {
-        let linux = transcript(Host::Native, &dir.join(format!("binaries/linux64/{model}.so")), &script(&native_uri));
         check_unit_transcript(model, &linux, host);
-        linux
-    };
+    }
     let other = if host == Host::Wine {
         // The resource location is the one input that differs by construction; a message that
         // quotes it, or the resource file in it, is compared with the native location put back.
@@ -457,6 +453,11 @@ fn other_units(host: Host) -> Vec<(&'static str, Vec<Settings>)> {
     }
     let controller = (0..=4).map(|law| vec![("law", Integer(law))]).collect();
     vec![("Road", road), ("SuspensionController", controller)]
+}
+
+/// The settings `model`, a unit that is not a car, runs with on `host`.
+fn unit_runs(model: &str, host: Host) -> Vec<Settings> {
+    other_units(host).into_iter().find(|u| u.0 == model).unwrap_or_else(|| panic!("{model} is not among the other units")).1
 }
 
 /// Parameters set by name before a run.
@@ -510,7 +511,7 @@ fn unit_sequence(s: &mut Script, model: &str, uri: &str, lcg: &mut Lcg, host: Ho
         |causality: Causality| -> Vec<u32> { variables.iter().filter(|v| v.2 == causality && v.3.is_some()).map(|v| v.1).collect() };
     let (inputs, outputs) = (reals(Causality::Input), reals(Causality::Output));
     let input_values = |lcg: &mut Lcg| -> Vec<f64> { inputs.iter().map(|_| lcg.between(0.5, 30.0)).collect() };
-    let runs = other_units(host).into_iter().find(|u| u.0 == model).unwrap().1;
+    let runs = unit_runs(model, host);
     let apply = |s: &mut Script, settings: &[(&str, Setting)]| {
         for (name, setting) in settings {
             match setting {
@@ -591,7 +592,7 @@ fn unit_sequence(s: &mut Script, model: &str, uri: &str, lcg: &mut Lcg, host: Ho
 
 /// A unit's linux64 transcript did what its sequence was written for.
 fn check_unit_transcript(model: &str, linux: &str, host: Host) {
-    let runs = other_units(host).into_iter().find(|u| u.0 == model).unwrap().1.len();
+    let runs = unit_runs(model, host).len();
     assert_eq!(count(linux, "fmi2Instantiate instance"), runs + 1, "{linux}");
     assert_eq!(count(linux, "fmi2DoStep 0\n"), 40 * runs, "{linux}");
     assert_eq!(count(linux, "fmi2SetFMUstate 0\n"), 2 * runs, "{linux}");

@@ -5,8 +5,8 @@
 # error), the file-length limit (tools/check-layout.sh) and the core crate's tests. Then it
 # installs what the rest needs: Debian's libclang-dev (bindgen, for the fmi crate the Rust
 # tests use), libtbb12 (for ecospy), valgrind, qemu-user (to run the aarch64-linux binaries)
-# and wine (to run the win64 binaries); the cross-build tools (tools/install-cross.sh); a wine prefix with a Windows CPython and fmpy
-# (tools/wine-prefix.sh, tools/wine-python.sh); a Python venv with fmpy, scipy and the other
+# and wine (to run the win64 binaries); the cross-build tools (tools/install-cross.sh); a wine
+# prefix with a Windows CPython and fmpy (tools/wine-prefix.sh, tools/wine-python.sh); a Python venv with fmpy, scipy and the other
 # importers; and fmi-sim from crates.io. Then it builds every FMU into fmu/ (FMI 3.0 editions
 # into fmu/fmi3/) and runs both suites against the packaged FMUs.
 set -euo pipefail
