@@ -472,7 +472,10 @@ impl BenchArgs {
         let machine = machine();
         println!("machine: {} ({} cores)", machine["cpu"].as_str().unwrap_or("unknown CPU"), machine["cores"]);
         let cycles = self.cycles(repetitions, iterations)?;
-        let names: Vec<String> = self.models.iter().map(|f| Ok(args::model(None, Some(f))?.model.name.clone())).collect::<Result<_>>()?;
+        let files = self.models.iter().map(|f| Ok(args::model(None, Some(f))?.model.name.clone()));
+        // The shipped models too: a model file's linear twin may be one (FullCar is FullCarNonlinear's).
+        let shipped = models::FILES.iter().map(|(name, _)| Ok(name.to_string()));
+        let names: Vec<String> = files.chain(shipped).collect::<Result<_>>()?;
         let nonlinear = nonlinear::section(self.fmus(), &names, repetitions, iterations)?;
         if self.cycle_only {
             return self.write(json!({"machine": machine, "repetitions": repetitions, "iterations": iterations, "cycles": cycles.rows, "nonlinear": nonlinear}));

@@ -29,11 +29,13 @@ use nalgebra::{DMatrix, DVector};
 use crate::assembly::element_values;
 use crate::engine::{Discrete, LANES, panels_for};
 use crate::error::{Error, Result};
-use crate::model::{Curve, Model};
+use crate::model::{Model, Quantity};
 use crate::si::Unit;
 use crate::simulator::{Known, Unknown, partial_entry};
+use coarse::stays_inside;
 use regions::{Law, Part, Switch, System, Terms, argument_rows, carried};
 
+mod coarse;
 mod regions;
 
 /// Per law: the stiffness segment, the damping segment, and 1 in contact (0 lifted off).
@@ -109,11 +111,12 @@ struct Piece {
     /// of its row, what the piece's roundoff in the state can move it by (see
     /// [`Piecewise::verdict`]).
     carry: Vec<Vec<f64>>,
-    /// Per row of the system's `boundaries`: `r_i` such that `min(s_i(0), s_i(δ)) ≥ r_i
-    /// ‖D⁻¹ ẍ(0)‖` proves that `s_i` stays at or above zero over the piece: the bound of the
+    /// Per argument of the system (for both its switches), `r_i` and `(r_i L)²` (see
+    /// [`stays_inside`]): `r_i` such that `min(s_i(0), s_i(δ)) ≥ r_i J`, for any `J ≥
+    /// ‖D⁻¹ ẍ(0)‖`, proves that `s_i` stays at or above zero over the piece: the bound of the
     /// module's documentation with `|w·ẍ(0)| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖`, coarser than the full one
-    /// and cheap enough for every step.
-    reach: Vec<f64>,
+    /// and cheap enough for every step (see [`Piecewise::whole_step`]).
+    reach: Vec<(f64, f64)>,
 }
 
 /// The nonlinear part of a running model: its laws, present region and the regions' systems.
@@ -126,8 +129,18 @@ pub struct Piecewise {
     inputs: usize,
     /// The model's outputs that are not states, in the order of a simulator's products.
     products: Vec<usize>,
-    /// The most switches a region has.
-    most_switches: usize,
+    /// The coordinates whose acceleration no output gives: rows of the products after the
+    /// outputs, for the coarse bound.
+    hidden_accelerations: Vec<usize>,
+    /// Per coordinate, where its acceleration is in the products.
+    accelerations: Vec<usize>,
+    /// The switches' arguments (see [`regions::Arguments`]) that no output gives: rows of the
+    /// products after the hidden accelerations.
+    hidden_arguments: Vec<usize>,
+    /// Per argument, where it is in the products.
+    argument_cells: Vec<usize>,
+    /// The arguments at the start of a step, in panels.
+    arguments_at_start: Vec<[f64; LANES]>,
     region: Region,
     recent: Option<Recent>,
     systems: BTreeMap<Region, Arc<System>>,
@@ -146,6 +159,8 @@ pub struct Piecewise {
     /// `start` at the start of a step.
     at_start: Vec<[f64; LANES]>,
     scratch: Vec<[f64; LANES]>,
+    /// The ends of a piece in [`Piecewise::cover`]'s whole-step test.
+    ends_scratch: Vec<[f64; LANES]>,
     terms: Terms,
 }
 
@@ -176,15 +191,29 @@ impl Piecewise {
                 }
             })
             .collect();
-        let products = (0..model.outputs.len()).filter(|&o| model.outputs[o].quantity.state(model.dof()).is_none()).collect();
-        // A segment has a switch at each end that has a breakpoint.
-        let most_switches = laws
-            .iter()
-            .map(|l| {
-                let ends = |c: Option<&Curve>| c.map_or(0, |c| c.breakpoints.len().min(2));
-                ends(Some(&l.stiffness)) + ends(l.damping.as_ref()) + usize::from(l.static_load.is_some())
+        let dof = model.dof();
+        let products: Vec<usize> = (0..model.outputs.len()).filter(|&o| model.outputs[o].quantity.state(dof).is_none()).collect();
+        let output_of = |quantity: Quantity| products.iter().position(|&o| model.outputs[o].quantity == quantity);
+        let hidden_accelerations: Vec<usize> = (0..dof).filter(|&i| output_of(Quantity::Acceleration(i)).is_none()).collect();
+        // An extension or extension rate is the element's deflection or deflection rate, row
+        // for row, where the model outputs it.
+        let argument_outputs: Vec<Option<usize>> = coarse::argument_parts(&laws)
+            .map(|(l, part)| match part {
+                Part::Stiffness => output_of(Quantity::Deflection(laws[l].element)),
+                Part::Damping => output_of(Quantity::DeflectionRate(laws[l].element)),
+                Part::Contact => None,
             })
-            .sum();
+            .collect();
+        let hidden_arguments: Vec<usize> = (0..argument_outputs.len()).filter(|&k| argument_outputs[k].is_none()).collect();
+        let after_outputs = |k: usize, hidden: &[usize], offset: usize| offset + hidden.iter().position(|&h| h == k).unwrap_or(0);
+        let accelerations = (0..dof)
+            .map(|i| output_of(Quantity::Acceleration(i)).unwrap_or_else(|| after_outputs(i, &hidden_accelerations, products.len())))
+            .collect();
+        let argument_cells: Vec<usize> = (0..argument_outputs.len())
+            .map(|k| {
+                argument_outputs[k].unwrap_or_else(|| after_outputs(k, &hidden_arguments, products.len() + hidden_accelerations.len()))
+            })
+            .collect();
         let mut piecewise = Piecewise {
             model: model.clone(),
             parameters: parameters.to_vec(),
@@ -194,7 +223,11 @@ impl Piecewise {
             states: n,
             inputs: m,
             products,
-            most_switches,
+            hidden_accelerations,
+            accelerations,
+            arguments_at_start: vec![[0.0; LANES]; panels_for(argument_outputs.len())],
+            hidden_arguments,
+            argument_cells,
             systems: BTreeMap::new(),
             built: Vec::new(),
             pieces: BTreeMap::new(),
@@ -202,11 +235,13 @@ impl Piecewise {
             w: vec![0.0; n + 2 * m + 1],
             next: vec![0.0; n + 2 * m + 1],
             slopes: vec![0.0; m + 1],
-            at_start: vec![[0.0; LANES]; panels_for(n) + panels_for(most_switches)],
-            scratch: vec![[0.0; LANES]; panels_for(n)],
+            at_start: vec![[0.0; LANES]; panels_for(n)],
+            scratch: vec![[0.0; LANES]; panels_for(n + argument_outputs.len())],
+            ends_scratch: Vec::new(),
             terms: Terms::new(n),
         };
         piecewise.w[n + m] = 1.0;
+        piecewise.ends_scratch = vec![[0.0; LANES]; piecewise.ends_len() / LANES];
         piecewise.region = piecewise.region_at(&piecewise.w.clone());
         Some(piecewise)
     }
@@ -307,9 +342,9 @@ impl Piecewise {
     }
 
     /// How many cells after `z` a step writes (see [`System::ends`]): the outputs that are
-    /// not states, then the switching functions.
+    /// not states.
     pub fn ends_len(&self) -> usize {
-        LANES * (panels_for(self.products.len()) + panels_for(self.most_switches))
+        LANES * panels_for(self.products.len() + self.hidden_accelerations.len() + self.hidden_arguments.len())
     }
 
     /// Advances `z = [x, u]` by `h` with the inputs' slopes `du`, exactly across every crossing,
@@ -339,7 +374,7 @@ impl Piecewise {
     /// The step in one piece where the coarse bound of [`Piece::reach`] proves it crosses
     /// nothing: what most steps are, with no search and nothing allocated. Whether it was
     /// taken (else `z` is unchanged, and `ends` may have been written); it gives what
-    /// [`Piecewise::cover`] gives, whose first piece the same proof admits.
+    /// [`Piecewise::cover`] gives, whose first piece takes the same test first.
     #[inline]
     pub fn whole_step(&mut self, z: &mut [f64], du: &[f64], h: f64, ends: &mut [[f64; LANES]]) -> bool {
         let Some(recent) = &self.recent else { return false };
@@ -347,32 +382,35 @@ impl Piecewise {
             return false;
         }
         let (n, m) = (self.states, self.inputs);
-        let (w, next) = (&mut self.w, &mut self.next);
-        w[..n + m].copy_from_slice(&z[..n + m]);
-        w[n + m + 1..].copy_from_slice(du);
-        next.copy_from_slice(w);
-        let sloped = du.iter().any(|d| *d != 0.0);
-        self.slopes[..m].copy_from_slice(du);
         let (system, piece) = (&recent.system, &recent.piece);
-        system.start.multiply(w, &mut self.at_start, false);
-        let (second, before) = self.at_start.split_at(panels_for(n));
-        let second = second.as_flattened()[..n].iter().map(|x| x * x).sum::<f64>().sqrt();
+        let w = &mut self.w;
+        w[..n + m].copy_from_slice(&z[..n + m]);
+        let sloped = du.iter().any(|d| *d != 0.0);
+        if sloped {
+            self.slopes[..m].copy_from_slice(du);
+        }
         // With the inputs held, the ends at the new state come with the step.
         let then = (!sloped).then_some((&system.ends, &mut *ends));
-        if !piece.discrete.advance(next, sloped.then_some(&self.slopes), &mut self.scratch, then) {
+        if !piece.discrete.advance(w, sloped.then_some(&self.slopes), &mut self.scratch, then) {
             return false;
         }
         if sloped {
             for i in 0..m {
-                next[n + i] = w[n + i] + du[i] * h;
+                w[n + i] = z[n + i] + du[i] * h;
             }
-            system.ends.multiply(next, ends, false);
+            system.ends.multiply(w, ends, false);
         }
-        let after = ends[panels_for(self.products.len())..].as_flattened();
-        if !before.as_flattened().iter().zip(after).zip(&piece.reach).all(|((s0, s1), reach)| s0.min(*s1) >= reach * second) {
+        let ends = ends.as_flattened();
+        let second = system.second_derivative_terms(w, ends, &self.accelerations, sloped.then_some(du));
+        // The step computed the arguments at its start with the state (see `Piecewise::piece`).
+        let start = &self.scratch.as_flattened()[n..];
+        if !stays_inside(&system.arguments, &piece.reach, start, ends, &self.argument_cells, second) {
             return false;
         }
-        z[..n + m].copy_from_slice(&next[..n + m]);
+        z[..n].copy_from_slice(&w[..n]);
+        if sloped {
+            z[n..n + m].copy_from_slice(&w[n..n + m]);
+        }
         true
     }
 
@@ -432,7 +470,11 @@ impl Piecewise {
                     self.next[n + i] = self.w[n + i] + self.slopes[i] * delta;
                 }
             }
-            let verdict = self.verdict(&system, bound, carry);
+            // The whole step's first test is the fast path's, so that both take the same pieces.
+            let verdict = match &piece {
+                Some(piece) if level == 0 && self.proved_whole(&system, piece, sloped) => Verdict::Proved,
+                _ => self.verdict(&system, bound, carry),
+            };
             if verdict == Verdict::Halve && level < DEEPEST {
                 pending.push(level + 1);
                 pending.push(level + 1);
@@ -470,6 +512,16 @@ impl Piecewise {
             self.w.copy_from_slice(&self.next);
         }
         Ok(())
+    }
+
+    /// [`Piecewise::whole_step`]'s test of the piece from `self.w` to `self.next`.
+    fn proved_whole(&mut self, system: &System, piece: &Piece, sloped: bool) -> bool {
+        system.arguments.rows.multiply(&self.w, &mut self.arguments_at_start, false);
+        system.ends.multiply(&self.next, &mut self.ends_scratch, false);
+        let ends = self.ends_scratch.as_flattened();
+        let du = sloped.then_some(&self.slopes[..self.inputs]);
+        let second = system.second_derivative_terms(&self.next, ends, &self.accelerations, du);
+        stays_inside(&system.arguments, &piece.reach, self.arguments_at_start.as_flattened(), ends, &self.argument_cells, second)
     }
 
     /// Whether no switching function of `system` reaches zero over the piece from `self.w` to
@@ -536,12 +588,13 @@ impl Piecewise {
         // A whole step computes the outputs with its last product.
         let rows = if level == 0 { system.ends.rows() } else { 0 };
         let discrete = Discrete::try_new(&system.a, &system.b, delta, rows)?;
+        // A whole step computes the switches' arguments at its start with its state.
+        let discrete = if level == 0 { discrete.with_rows_before(&system.arguments.rows.to_matrix()) } else { discrete };
         let bound = Bound::of(system, delta);
         // `|s''| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖ (1 + growth)` (with its roundoff), and the chord's least
         // value less `|s''| δ² / 8`.
         let coarse = (1.0 + bound.growth) * (1.0 + 4.0 * ROUNDOFF) * bound.half_square / 4.0;
-        let weights = system.switches.iter().map(|s| s.weight).chain(std::iter::repeat(0.0));
-        let reach = weights.take(self.most_switches).map(|weight| weight * coarse).collect();
+        let reach = system.arguments.weights.iter().map(|w| (w * coarse, (w * coarse * system.lipschitz()).powi(2))).collect();
         let (n, m) = (self.states, self.inputs);
         let mut magnitudes = DMatrix::zeros(n, n + 2 * m + 1);
         let (phi, gamma) = discrete.matrices();
@@ -566,14 +619,16 @@ impl Piecewise {
         Ok(())
     }
 
-    /// The present region's `A` and `B̃`, and its ends and start rows: what its steps
-    /// multiply, to check the fixed-size code with.
+    /// The present region's `A` and `B̃`, the rows a whole step multiplies before it (the
+    /// switches' arguments), and its ends, start and argument rows: what its steps multiply,
+    /// to check the fixed-size code with.
     #[cfg(test)]
     pub(crate) fn present_products(
         &mut self,
-    ) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, [(&'static str, crate::engine::Panels); 2]) {
+    ) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, [(&'static str, crate::engine::Panels); 3]) {
         let system = self.here().expect("the present region's system");
-        (system.a.clone(), system.b.clone(), [("ends", system.ends.clone()), ("start", system.start.clone())])
+        let products = [("ends", system.ends.clone()), ("start", system.start.clone()), ("arguments", system.arguments.rows.clone())];
+        (system.a.clone(), system.b.clone(), system.arguments.rows.to_matrix(), products)
     }
 
     /// `ẋ` at `z = [x, u]`, in the region `z` lies in (the right-hand side is continuous).

@@ -5,10 +5,11 @@ use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector};
 
+use super::coarse::{Arguments, Coarse};
 use super::{MOST_REGIONS, Piecewise, Region, dot};
 use crate::assembly::{ElementValues, StateSpace, element_values};
+use crate::engine::Panels;
 use crate::engine::balancing::balance;
-use crate::engine::{LANES, Panels, panels_for};
 use crate::error::{Error, Result};
 use crate::model::{Curve, InputKind, Model, Quantity};
 
@@ -61,15 +62,17 @@ pub(super) struct System {
     pub(super) b: DMatrix<f64>,
     pub(super) outputs: DMatrix<f64>,
     pub(super) switches: Vec<Switch>,
-    /// Over `[x, u, 1, u̇]`: `D⁻¹ [A², A B̃, B]` (`D⁻¹ ẍ`), then from the next panel every
-    /// switch's row (see [`Piecewise::ends`]): what a whole step needs at its start.
+    /// Over `[x, u, 1, u̇]`: `D⁻¹ [A², A B̃, B]`, whose product is `D⁻¹ ẍ` (the full bound's).
     pub(super) start: Panels,
     /// Over `[x, u, 1]`: the outputs that are not states, in the order of a simulator's
-    /// products, then from the next panel every switch's row and rows that stay 1, as many as
-    /// the model's most switches in a region (one size for every region): what a step writes
-    /// at its end.
+    /// products: what a step writes at its end.
     pub(super) ends: Panels,
+    /// The Frobenius norm of `D⁻¹ A D`: the growth rate of `‖D⁻¹ ẍ‖` along a trajectory.
     pub(super) nu: f64,
+    /// What the switches are functions of.
+    pub(super) arguments: Arguments,
+    /// What [`System::second_derivative_terms`] needs.
+    pub(super) coarse: Coarse,
 }
 
 /// The work space of [`System::advance_by_series`].
@@ -240,7 +243,7 @@ impl Piecewise {
         }
         let (balanced, scale) = balance(&ss.a);
         let nu = balanced.norm();
-        let mut switches = self.switches(region, &scale);
+        let (mut switches, arguments, argument_rows) = self.switches(region, &scale);
         let mut magnitudes = DMatrix::zeros(n, n + 2 * m + 1);
         magnitudes.columns_mut(0, n).copy_from(&ss.a.abs());
         magnitudes.columns_mut(n, m + 1).copy_from(&b.abs());
@@ -248,47 +251,67 @@ impl Piecewise {
         for s in &mut switches {
             s.drift = carried(&s.row[..n], &magnitudes);
         }
-        let mut boundaries = DMatrix::zeros(self.most_switches, n + m + 1);
-        for (i, s) in switches.iter().enumerate() {
-            boundaries.row_mut(i).copy_from_slice(&s.row);
-        }
-        boundaries.rows_mut(switches.len(), self.most_switches - switches.len()).column_mut(n + m).fill(1.0);
-        let ends = stacked(&outputs.select_rows(&self.products), &boundaries);
+        // The accelerations and switches' arguments the coarse test needs and no output gives,
+        // after the outputs.
+        let rates = wide_rates(&ss.a, &b);
+        let hidden: Vec<Vec<f64>> = self.hidden_accelerations.iter().map(|&i| rates.row(dof + i).iter().copied().collect()).collect();
+        let arguments_hidden = self.hidden_arguments.iter().map(|&k| argument_rows[k].clone());
+        let rows: Vec<Vec<f64>> =
+            self.products.iter().map(|&o| outputs.row(o).iter().copied().collect()).chain(hidden).chain(arguments_hidden).collect();
+        let ends = DMatrix::from_fn(rows.len(), n + m + 1, |r, j| rows[r][j]);
         let a2 = &ss.a * &ss.a;
         let ab = &ss.a * &b;
-        let mut jerk = DMatrix::zeros(n, n + 2 * m + 1);
-        jerk.columns_mut(0, n).copy_from(&a2);
-        jerk.columns_mut(n, m + 1).copy_from(&ab);
-        jerk.columns_mut(n + m + 1, m).copy_from(&ss.b);
+        let mut start = DMatrix::zeros(n, n + 2 * m + 1);
+        start.columns_mut(0, n).copy_from(&a2);
+        start.columns_mut(n, m + 1).copy_from(&ab);
+        start.columns_mut(n + m + 1, m).copy_from(&ss.b);
         for (i, s) in scale.iter().enumerate() {
-            jerk.row_mut(i).scale_mut(1.0 / s);
+            start.row_mut(i).scale_mut(1.0 / s);
         }
-        let over_slopes = boundaries.clone().resize_horizontally(n + 2 * m + 1, 0.0);
-        let start = stacked(&jerk, &over_slopes);
+        let coarse = Coarse::new(&balanced, &b, &scale);
         let (start, ends) = (Panels::new(start.as_view()), Panels::new(ends.as_view()));
-        Ok(System { id: 0, a: ss.a, b, outputs, switches, start, ends, nu })
+        Ok(System { id: 0, a: ss.a, b, outputs, switches, start, ends, nu, arguments, coarse })
     }
 
-    /// The boundaries of `region`: each segment's two ends and the contact's change.
-    pub(super) fn switches(&self, region: &Region, scale: &[f64]) -> Vec<Switch> {
+    /// The boundaries of `region`: each segment's two ends and the contact's change, and what
+    /// they are functions of.
+    pub(super) fn switches(&self, region: &Region, scale: &[f64]) -> (Vec<Switch>, Arguments, Vec<Vec<f64>>) {
+        let (n, m) = (self.states, self.inputs);
         let mut switches = Vec::new();
-        let mut add = |row: Vec<f64>, law: usize, part: Part, to: u16| {
-            let scaled: Vec<f64> = row[..self.states].iter().zip(scale).map(|(w, d)| w * d).collect();
+        let (mut rows, mut bounds, mut weights) = (Vec::new(), Vec::new(), Vec::new());
+        let weight_of = |row: &[f64]| row[..n].iter().zip(scale).map(|(w, d)| (w * d) * (w * d)).sum::<f64>().sqrt();
+        // `row` is `sign` times the last argument plus its last entry: that argument's bound.
+        let mut add = |row: Vec<f64>, sign: f64, law: usize, part: Part, to: u16, bounds: &mut Vec<(f64, f64)>| {
+            let scaled: Vec<f64> = row[..n].iter().zip(scale).map(|(w, d)| w * d).collect();
             let weight = scaled.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let bound = bounds.last_mut().expect("a switch's argument");
+            if sign > 0.0 {
+                bound.0 = -row[n + m]
+            } else {
+                bound.1 = row[n + m]
+            }
             switches.push(Switch { weight, scaled, row, law, part, to, drift: Vec::new() });
+        };
+        let mut argument = |row: &[f64], bounds: &mut Vec<(f64, f64)>| {
+            let mut row = row.to_vec();
+            row[n + m] = 0.0;
+            weights.push(weight_of(&row));
+            rows.push(row);
+            bounds.push((f64::NEG_INFINITY, f64::INFINITY));
         };
         for (l, law) in self.laws.iter().enumerate() {
             let segments = [region[3 * l] as usize, region[3 * l + 1] as usize];
             let curves = [Some(&law.stiffness), law.damping.as_ref()];
-            for ((part, argument), (curve, &i)) in
+            for ((part, row), (curve, &i)) in
                 [(Part::Stiffness, &law.extension), (Part::Damping, &law.rate)].into_iter().zip(curves.into_iter().zip(&segments))
             {
-                let Some(curve) = curve else { continue };
+                let Some(curve) = curve.filter(|c| !c.breakpoints.is_empty()) else { continue };
+                argument(row, &mut bounds);
                 if i > 0 {
-                    add(shifted(argument, 1.0, -curve.breakpoints[i - 1]), l, part, (i - 1) as u16);
+                    add(shifted(row, 1.0, -curve.breakpoints[i - 1]), 1.0, l, part, (i - 1) as u16, &mut bounds);
                 }
                 if i < curve.breakpoints.len() {
-                    add(shifted(argument, -1.0, curve.breakpoints[i]), l, part, (i + 1) as u16);
+                    add(shifted(row, -1.0, curve.breakpoints[i]), -1.0, l, part, (i + 1) as u16, &mut bounds);
                 }
             }
             if let Some(load) = law.static_load {
@@ -296,17 +319,24 @@ impl Piecewise {
                 let (k, k0) = (law.stiffness.slopes[segments[0]], law.stiffness.offsets[segments[0]]);
                 let (c, c0) = law.damping.as_ref().map_or((0.0, 0.0), |d| (d.slopes[segments[1]], d.offsets[segments[1]]));
                 let mut row: Vec<f64> = law.extension.iter().zip(&law.rate).map(|(e, v)| -(k * e + (c + law.rayleigh) * v)).collect();
-                let last = row.len() - 1;
-                row[last] += load - k0 - c0;
+                argument(&row, &mut bounds);
+                row[n + m] += load - k0 - c0;
                 let touching = region[3 * l + 2] == 1;
                 if !touching {
                     row.iter_mut().for_each(|x| *x = -*x);
                 }
-                add(row, l, Part::Contact, u16::from(!touching));
+                add(row, if touching { 1.0 } else { -1.0 }, l, Part::Contact, u16::from(!touching), &mut bounds);
             }
         }
-        switches
+        let dense = DMatrix::from_fn(rows.len(), n + m + 1, |r, j| rows[r][j]);
+        (switches, Arguments { rows: Panels::new(dense.as_view()), bounds, weights }, rows)
     }
+}
+
+/// `[A | B̃]`, whose rows are `ẋ` over `w = [x, u, 1]`.
+fn wide_rates(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = a.nrows();
+    DMatrix::from_fn(n, n + b.ncols(), |i, j| if j < n { a[(i, j)] } else { b[(i, j - n)] })
 }
 
 impl Law {
@@ -338,15 +368,6 @@ pub(super) fn argument_rows(model: &Model, k: usize, values: &ElementValues, n: 
 /// function.
 pub(super) fn carried(w: &[f64], magnitudes: &DMatrix<f64>) -> Vec<f64> {
     magnitudes.column_iter().map(|column| column.iter().zip(w).map(|(m, w)| m * w.abs()).sum()).collect()
-}
-
-/// `top` over `bottom`, `bottom` from the panel after `top`'s last (zero rows between).
-pub(super) fn stacked(top: &DMatrix<f64>, bottom: &DMatrix<f64>) -> DMatrix<f64> {
-    let offset = LANES * panels_for(top.nrows());
-    let mut m = DMatrix::zeros(offset + bottom.nrows(), top.ncols());
-    m.rows_mut(0, top.nrows()).copy_from(top);
-    m.rows_mut(offset, bottom.nrows()).copy_from(bottom);
-    m
 }
 
 /// `sign · argument + constant` as a row over `w` (the constant in the last entry).

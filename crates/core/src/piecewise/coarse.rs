@@ -1,0 +1,116 @@
+//! The coarse test of a whole step (see [`super::Piecewise::whole_step`]): the switches'
+//! arguments, the intervals a region keeps them in, and a bound of `‖D⁻¹ ẍ‖` over the step
+//! from quantities the step computes anyway.
+
+use nalgebra::DMatrix;
+
+use super::regions::{Law, Part, System};
+use crate::engine::Panels;
+use crate::model::Curve;
+
+/// The switching functions' arguments (a law's extension, extension rate or contact force,
+/// without its constant) and the intervals the region keeps them in: the coarse test's data.
+/// At a step's end the products hold the arguments (see [`Piecewise::argument_cells`]).
+#[derive(Debug)]
+pub(super) struct Arguments {
+    /// Their rows over `w = [x, u, 1]`, for their values at a step's start.
+    pub(super) rows: Panels,
+    /// Per argument `a`: `[low, high]` such that its switches are `a - low` and `high - a`
+    /// (the same values as their rows' products), infinite where no switch bounds it.
+    pub(super) bounds: Vec<(f64, f64)>,
+    /// Per argument: `‖D g‖` for the state part `g` of its row, both its switches' weight.
+    pub(super) weights: Vec<f64>,
+}
+
+/// What the coarse bound needs of a region's system.
+#[derive(Debug)]
+pub(super) struct Coarse {
+    /// `1 / d_i` per state.
+    inverse_scale: Vec<f64>,
+    /// `L ≥ ‖D⁻¹ A D‖₂`.
+    lipschitz: f64,
+    /// `‖D⁻¹ B_j‖` per input.
+    slopes: Vec<f64>,
+}
+
+impl Coarse {
+    pub(super) fn new(balanced: &DMatrix<f64>, b: &DMatrix<f64>, scale: &[f64]) -> Coarse {
+        let (n, m) = (b.nrows(), b.ncols() - 1);
+        // The largest singular value is computed to within a few ε ‖·‖_F; the Frobenius norm
+        // bounds it where the SVD does not converge.
+        let frobenius = balanced.norm();
+        let spectral = balanced
+            .clone()
+            .try_svd(false, false, f64::EPSILON, 1000)
+            .map(|svd| svd.singular_values.max() + 64.0 * n as f64 * f64::EPSILON * frobenius);
+        let lipschitz = spectral.map_or(frobenius, |s| s.min(frobenius)) * (1.0 + 1e-12);
+        let slopes = (0..m).map(|j| (0..n).map(|i| (b[(i, j)] / scale[i]).powi(2)).sum::<f64>().sqrt() * (1.0 + 1e-12)).collect();
+        Coarse { inverse_scale: scale.iter().map(|d| 1.0 / d).collect(), lipschitz, slopes }
+    }
+}
+
+impl System {
+    /// A bound of `‖D⁻¹ ẍ‖` anywhere on a whole step in this region, from its end: `ẍ(t) =
+    /// e^{A (t - h)} ẍ(h)` (the inputs' second derivative is zero), so `‖D⁻¹ ẍ(t)‖ ≤ e^{ν (h -
+    /// t)} ‖D⁻¹ ẍ(h)‖`, the bound of the module's documentation run backwards from the end; and
+    /// `ẍ = A ẋ + B u̇` makes `‖D⁻¹ ẍ(h)‖ ≤ L ‖D⁻¹ ẋ(h)‖ + Σ_j ‖D⁻¹ B_j‖ |u̇_j|`. `ẋ(h)` is the
+    /// end's velocities, `x[dof..]`, and its accelerations, which the step's products hold at
+    /// `accelerations` (to within their rounding, as every product here). Returned as `‖D⁻¹
+    /// ẋ(h)‖²` and the sum over the slopes, so that the test needs no square root.
+    #[inline]
+    pub(super) fn second_derivative_terms(&self, x: &[f64], ends: &[f64], accelerations: &[usize], du: Option<&[f64]>) -> (f64, f64) {
+        let coarse = &self.coarse;
+        let dof = accelerations.len();
+        let (low, high) = coarse.inverse_scale.split_at(dof);
+        let velocities = x[dof..2 * dof].iter().zip(low).map(|(v, d)| (v * d) * (v * d));
+        let accelerations = accelerations.iter().zip(high).map(|(&k, d)| (ends[k] * d) * (ends[k] * d));
+        let squares = velocities.chain(accelerations).sum::<f64>();
+        let slopes = du.map_or(0.0, |du| coarse.slopes.iter().zip(du).map(|(c, d)| c * d.abs()).sum::<f64>());
+        (squares, slopes)
+    }
+
+    /// `L`, of [`System::second_derivative_terms`].
+    pub(super) fn lipschitz(&self) -> f64 {
+        self.coarse.lipschitz
+    }
+}
+
+/// The switches' arguments, in the order of every region's [`Arguments`]: per law, its
+/// extension where its stiffness has breakpoints, its extension rate where its damping has,
+/// its contact force where it can lift off.
+pub(super) fn argument_parts(laws: &[Law]) -> impl Iterator<Item = (usize, Part)> + '_ {
+    laws.iter().enumerate().flat_map(|(l, law)| {
+        let kinked = |c: Option<&Curve>| c.is_some_and(|c| !c.breakpoints.is_empty());
+        [
+            kinked(Some(&law.stiffness)).then_some((l, Part::Stiffness)),
+            kinked(law.damping.as_ref()).then_some((l, Part::Damping)),
+            law.static_load.is_some().then_some((l, Part::Contact)),
+        ]
+        .into_iter()
+        .flatten()
+    })
+}
+
+/// The coarse test: whether every switch, of an argument `a` in `[low, high]` with its values
+/// `start` at a piece's start and in `ends` at `cells` at its end, is at least its reach `r`
+/// times `L ‖D⁻¹ ẋ(h)‖ + Σ_j ‖D⁻¹ B_j‖ |u̇_j|` at both ([`System::second_derivative_terms`]
+/// gives the square of the norm and the sum; `reach` holds `r` and `(r L)²`).
+#[inline]
+pub(super) fn stays_inside(
+    arguments: &Arguments,
+    reach: &[(f64, f64)],
+    start: &[f64],
+    ends: &[f64],
+    cells: &[usize],
+    (squares, slopes): (f64, f64),
+) -> bool {
+    let data = arguments.bounds.iter().zip(reach).zip(start).zip(cells);
+    data.into_iter().all(|(((&(low, high), &(r, rl_squared)), &a0), &cell)| {
+        let a1 = ends[cell];
+        // Every distance at least `r slopes` plus its square at least `(r L)² squares`: no
+        // `min`, whose NaN rules cost more than the test (a NaN fails the comparisons).
+        let need = r * slopes;
+        let margins = [a0 - low, high - a0, a1 - low, high - a1].map(|d| d - need);
+        margins.iter().all(|&d| d >= 0.0 && d * d >= rl_squared * squares)
+    })
+}
