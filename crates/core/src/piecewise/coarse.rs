@@ -114,3 +114,48 @@ pub(super) fn stays_inside(
         margins.iter().all(|&d| d >= 0.0 && d * d >= rl_squared * squares)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use crate::engine::LANES;
+    use crate::piecewise::Piecewise;
+
+    /// What the coarse test reads at a step's end, from an output or a row of its own, is each
+    /// argument's row, entry for entry, in every region the example models step through.
+    #[test]
+    fn the_products_hold_the_arguments_row_for_row() {
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/models");
+        for name in ["QuarterCarNonlinear", "FullCarNonlinear"] {
+            let text = std::fs::read_to_string(folder.join(format!("{name}.toml"))).expect("an example model file");
+            let model = Arc::new(crate::models::parse(name, &text).expect("a valid model file"));
+            let mut p = Piecewise::new(&model, &model.defaults()).expect("a nonlinear model");
+            let (n, m) = (p.states, p.inputs);
+            // A kerb under every wheel, rising over 0.2 s: dampers, bump stops and contacts move.
+            let mut z = vec![0.0; n + m];
+            let mut ends = vec![[0.0; LANES]; p.ends_len() / LANES];
+            let mut regions = std::collections::BTreeSet::new();
+            for k in 0..400 {
+                let rising = if k < 200 { 0.5 } else { 0.0 };
+                let slope: Vec<f64> = model.inputs.iter().map(|i| if i.name.ends_with("road.z") { rising } else { 0.0 }).collect();
+                for (i, input) in model.inputs.iter().enumerate() {
+                    if input.name.ends_with("road.v") {
+                        z[n + i] = rising;
+                    }
+                }
+                if !p.whole_step(&mut z, &slope, 1e-3, &mut ends) {
+                    p.step(&mut z, &slope, 1e-3, &mut ends).expect("a step");
+                }
+                regions.insert(p.region().clone());
+                let system = p.here().expect("the present region's system");
+                let products = system.ends.to_matrix();
+                let rows = system.arguments.rows.to_matrix();
+                for (k, &cell) in p.argument_cells.iter().enumerate() {
+                    assert_eq!(products.row(cell), rows.row(k), "{name}: argument {k} in region {:?}", p.region());
+                }
+            }
+            assert!(regions.len() > 3, "{name}: the kerb moves the model through {} regions only", regions.len());
+        }
+    }
+}
