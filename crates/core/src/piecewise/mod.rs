@@ -623,9 +623,7 @@ impl Piecewise {
     /// switches' arguments), and its ends, start and argument rows: what its steps multiply,
     /// to check the fixed-size code with.
     #[cfg(test)]
-    pub(crate) fn present_products(
-        &mut self,
-    ) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, [(&'static str, crate::engine::Panels); 3]) {
+    pub(crate) fn present_products(&mut self) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, [NamedPanels; 3]) {
         let system = self.here().expect("the present region's system");
         let products = [("ends", system.ends.clone()), ("start", system.start.clone()), ("arguments", system.arguments.rows.clone())];
         (system.a.clone(), system.b.clone(), system.arguments.rows.to_matrix(), products)
@@ -680,6 +678,10 @@ impl Piecewise {
         Ok(row.columns(0, n).dot(&derivative.transpose()) + direct)
     }
 }
+
+/// A product and its name, for the tests of fixed-size code.
+#[cfg(test)]
+pub(crate) type NamedPanels = (&'static str, crate::engine::Panels);
 
 /// `h / 2^level`, exactly.
 fn piece_size(h: f64, level: u32) -> f64 {
