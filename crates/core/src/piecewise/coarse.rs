@@ -107,11 +107,12 @@ pub(super) fn stays_inside(
     let data = arguments.bounds.iter().zip(reach).zip(start).zip(cells);
     data.into_iter().all(|(((&(low, high), &(r, rl_squared)), &a0), &cell)| {
         let a1 = ends[cell];
-        // Every distance at least `r slopes` plus its square at least `(r L)² squares`: no
-        // `min`, whose NaN rules cost more than the test (a NaN fails the comparisons).
-        let need = r * slopes;
+        // Every distance less `r slopes` not negative and its square at least `(r L)²
+        // squares`, without branches or `min` (whose NaN rules would pass a NaN; the
+        // comparisons fail it).
+        let (need, reach) = (r * slopes, rl_squared * squares);
         let margins = [a0 - low, high - a0, a1 - low, high - a1].map(|d| d - need);
-        margins.iter().all(|&d| d >= 0.0 && d * d >= rl_squared * squares)
+        margins.iter().fold(true, |inside, &d| inside & (d >= 0.0) & (d * d >= reach))
     })
 }
 
