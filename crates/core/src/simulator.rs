@@ -585,27 +585,14 @@ mod tests {
     fn stepped_products(sim: &mut Simulator) -> (DMatrix<f64>, DMatrix<f64>, Panels, Named) {
         match &mut sim.piecewise {
             Some(p) => {
-                let (a, b, _, [(_, ends), start, arguments]) = p.present_products();
-                (a, b, ends, vec![start, arguments])
+                let (a, b, [(_, ends), start]) = p.present_products();
+                (a, b, ends, vec![start])
             }
             None => {
                 let d = &sim.derived;
                 let others = vec![("rates", d.rates.matrix.clone())];
                 (d.state_space.a.clone(), d.state_space.b.clone(), d.outputs.rows.clone(), others)
             }
-        }
-    }
-
-    /// A model's step as the simulator makes it for `h`: a nonlinear model's whole step with
-    /// the rows it multiplies before (see `Piecewise::piece`), and how many those are.
-    fn step_of(sim: &mut Simulator, a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, rows: usize) -> (Discrete, usize) {
-        let discrete = Discrete::try_new(a, b, h, rows).expect("a step");
-        match &mut sim.piecewise {
-            Some(p) => {
-                let before = p.present_products().2;
-                (discrete.with_rows_before(&before), before.nrows())
-            }
-            None => (discrete, 0),
         }
     }
 
@@ -622,7 +609,7 @@ mod tests {
             for (what, panels) in others.iter().chain([&("outputs", rows.clone())]).filter(|(_, p)| !p.is_fixed_size()) {
                 missing.push(format!("{name} {what}: {} rows, {} columns", panels.rows(), panels.to_matrix().ncols()));
             }
-            let (discrete, _) = step_of(&mut sim, &a, &b, 1e-3, rows.rows());
+            let discrete = Discrete::try_new(&a, &b, 1e-3, rows.rows()).expect("a step");
             if !discrete.is_fixed_size() {
                 missing.push(format!("{name} step: {} states, {} inputs, {} output rows", a.nrows(), b.ncols(), rows.rows()));
             }
@@ -640,27 +627,23 @@ mod tests {
             let mut sim = Simulator::new(Arc::new(model));
             let (a, b, rows, others) = stepped_products(&mut sim);
             let layout = Layout { states: a.nrows(), inputs: b.ncols() };
-            let (fixed, before) = step_of(&mut sim, &a, &b, 1e-3, rows.rows());
+            let fixed = Discrete::try_new(&a, &b, 1e-3, rows.rows()).expect("a step");
             let generic = fixed.with_generic_code();
-            let transition = layout.states + before;
-            let mut scratches = [vec![[0.0; LANES]; panels_for(transition)], vec![[0.0; LANES]; panels_for(transition)]];
+            let mut scratch = vec![[0.0; LANES]; panels_for(layout.states)];
             let cells = layout.len() + LANES * panels_for(rows.rows());
             let mut runs = [vec![0.0; cells], vec![0.0; cells]];
             for k in 0..200 {
                 let u: Vec<f64> = (0..layout.inputs).map(|i| 0.01 * ((3 * k + 7 * i) as f64 * 0.37).sin()).collect();
                 let du: Vec<f64> = u.iter().map(|v| 5.0 * v).collect();
                 let slopes = (k % 3 == 0).then_some(du.as_slice());
-                for ((run, scratch), discrete) in runs.iter_mut().zip(&mut scratches).zip([&fixed, &generic]) {
+                for (run, discrete) in runs.iter_mut().zip([&fixed, &generic]) {
                     run[layout.states..layout.len()].copy_from_slice(&u);
                     let (z, products) = run.split_at_mut(layout.len());
                     let products = products.as_chunks_mut::<LANES>().0;
-                    assert!(discrete.advance(z, slopes, scratch, Some((&rows, products))), "{name}: a finite step");
+                    assert!(discrete.advance(z, slopes, &mut scratch, Some((&rows, products))), "{name}: a finite step");
                 }
                 let [a, b] = &runs;
                 assert!(a.iter().zip(b).all(|(a, b)| a.to_bits() == b.to_bits()), "{name}: fixed and generic differ at step {k}");
-                let [first, second] = scratches.each_ref().map(|s| s.as_flattened()[layout.states..transition].to_vec());
-                // The rows before the step, but for the sign of a zero (a padded slope adds +0).
-                assert!(first.iter().zip(&second).all(|(a, b)| a == b), "{name}: the rows before step {k} differ");
                 let mut afresh = vec![[0.0; LANES]; panels_for(rows.rows())];
                 rows.with_generic_kernel().multiply(&a[..layout.len()], &mut afresh, false);
                 let with_step = &a[layout.len()..layout.len() + rows.rows()];

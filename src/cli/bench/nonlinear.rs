@@ -1,6 +1,6 @@
 //! Section 6: what a nonlinear model's step costs through the C ABI, beside its linear twin
-//! (the model made linear: a `--model` file with the nonlinear one's linearization as its
-//! state space): a step that crosses no breakpoint (the car at rest in its static position,
+//! (the model made linear: a shipped model or `--model` file with the nonlinear one's
+//! linearization as its state space): a step that crosses no breakpoint (the car at rest in its static position,
 //! which takes the same path as any step that a bound proves whole), and the steps of a road
 //! whose crossings are counted by a simulator of the same model run alongside.
 
@@ -56,8 +56,9 @@ fn crossing_share(model: &Arc<Model>, table: &[Vec<f64>], steps: usize) -> Resul
 /// Section 6 for the nonlinear models among `names`, each beside its twin among them.
 pub(super) fn section(fmu_dir: &std::path::Path, names: &[String], repetitions: usize, iterations: usize) -> Result<Vec<Value>> {
     println!("\n6. Nonlinear stepping through the C ABI (the cycle of section 1), ns per cycle, beside the linear twin (the model");
-    println!("   made linear, a --model file): held at rest (no crossing: every step proved whole at once) and on the road table");
-    println!("   of section 1, whose share of crossing steps a simulator of the model counts; per crossing step, the excess");
+    println!("   made linear, a shipped model or --model file): held at rest (no crossing: every step proved whole at once) and");
+    println!("   on the road table of section 1, whose share of crossing steps a simulator of the model counts; per crossing");
+    println!("   step, the excess");
     let packaged: Vec<Packaged> = names.iter().map(|n| Packaged::open(fmu_dir, n)).collect::<Result<_>>()?;
     let mut rows = Vec::new();
     for nonlinear in packaged.iter().filter(|p| !p.model.is_linear()) {
@@ -104,7 +105,7 @@ pub(super) fn section(fmu_dir: &std::path::Path, names: &[String], repetitions: 
                 ns.high,
                 ratio.unwrap_or(f64::NAN)
             ),
-            _ => println!("{:<20} no linear twin among the --model files", ""),
+            _ => println!("{:<20} no linear twin among the shipped models and --model files", ""),
         }
         rows.push(json!({
             "model": nonlinear.model.name,

@@ -110,7 +110,6 @@ fn kernel(rows: usize, columns: usize) -> (Kernel, bool) {
         (1, 2, 3),
         (1, 2, 5),
         (1, 3, 5),
-        (1, 3, 8),
         (1, 4, 3),
         (1, 4, 4),
         (1, 4, 7),
@@ -119,11 +118,9 @@ fn kernel(rows: usize, columns: usize) -> (Kernel, bool) {
         (2, 6, 3),
         (2, 6, 7),
         (2, 6, 9),
-        (2, 7, 8),
         (2, 8, 6),
         (2, 8, 9),
         (2, 8, 14),
-        (2, 8, 27),
         (3, 10, 8),
         (3, 10, 9),
         (3, 10, 19),
@@ -134,7 +131,6 @@ fn kernel(rows: usize, columns: usize) -> (Kernel, bool) {
         (4, 14, 39),
         (5, 18, 14),
         (5, 20, 19),
-        (6, 22, 27),
         (9, 35, 26),
         (11, 43, 27)
     )
@@ -256,8 +252,6 @@ pub struct Discrete {
     /// `S = ∫₀ʰ e^{A(h-s)} B s ds`: the response to input slopes.
     slope: Panels,
     layout: Layout,
-    /// How many rows the steps multiply by `z` afterwards.
-    rows: usize,
     /// The steps for this size, inputs held and sloped, chosen once (see
     /// [`Discrete::advance`]).
     advance: [Advance; 2],
@@ -287,26 +281,22 @@ fn generic_advance(d: &Discrete, z: &mut [f64], slopes: Option<&[f64]>, next: &m
     finite
 }
 
-/// The step for `N` states over `C` columns of `z`, the transition's `T` rows (the state's,
-/// then any [`Discrete::with_rows_before`] added) in `P` panels, then `R` rows in `Q` panels:
+/// The step for `N` states in `P` panels over `C` columns of `z`, then `R` rows in `Q` panels:
 /// the product, the check, the copy and the rows' product in one function of fixed sizes,
 /// the next state and the broadcast entries of `z` in registers throughout. Its `SLOPED`
 /// edition is the one [`Discrete::advance`] calls with slopes: with them held, the step makes
 /// no call and needs no frame.
-fn fixed_advance<const SLOPED: bool, const P: usize, const N: usize, const T: usize, const C: usize, const Q: usize, const R: usize>(
+fn fixed_advance<const SLOPED: bool, const P: usize, const N: usize, const C: usize, const Q: usize, const R: usize>(
     d: &Discrete,
     z: &mut [f64],
     slopes: Option<&[f64]>,
-    scratch: &mut [[f64; LANES]],
+    _: &mut [[f64; LANES]],
     then: Option<Then>,
 ) -> bool {
     let mut next = [[0.0; LANES]; P];
-    fixed_product::<P, T, C>(&d.transition, z, &mut next, false);
+    fixed_product::<P, N, C>(&d.transition, z, &mut next, false);
     if SLOPED && let Some(du) = slopes {
         d.slope.multiply(du, &mut next, true);
-    }
-    if T > N {
-        scratch[..P].copy_from_slice(&next);
     }
     let next: [f64; N] = std::array::from_fn(|i| next[i / LANES][i % LANES]);
     let Some(x) = z.first_chunk_mut::<N>() else { unreachable!("a step is chosen for its system's size") };
@@ -322,28 +312,27 @@ fn fixed_advance<const SLOPED: bool, const P: usize, const N: usize, const T: us
     true
 }
 
-/// The steps (inputs held, inputs sloped) for `states` states and `transition` rows over
-/// `columns` columns of `z`, then `rows` rows, and whether they are fixed-size ones: for the
-/// shipped and example models' sizes (a test keeps the list complete), else the generic one,
-/// with the same results.
-fn advance(states: usize, transition: usize, columns: usize, rows: usize) -> ([Advance; 2], bool) {
+/// The steps (inputs held, inputs sloped) for `states` states over `columns` columns of `z`,
+/// then `rows` rows, and whether they are fixed-size ones: for the shipped and example models'
+/// sizes (a test keeps the list complete), else the generic one, with the same results.
+fn advance(states: usize, columns: usize, rows: usize) -> ([Advance; 2], bool) {
     macro_rules! fixed {
-        ($(($p:literal, $n:literal, $t:literal, $c:literal, $q:literal, $r:literal)),*) => {
-            match (states, transition, columns, rows) {
-                $(($n, $t, $c, $r) => ([fixed_advance::<false, $p, $n, $t, $c, $q, $r>, fixed_advance::<true, $p, $n, $t, $c, $q, $r>], true),)*
+        ($(($p:literal, $n:literal, $c:literal, $q:literal, $r:literal)),*) => {
+            match (states, columns, rows) {
+                $(($n, $c, $r) => ([fixed_advance::<false, $p, $n, $c, $q, $r>, fixed_advance::<true, $p, $n, $c, $q, $r>], true),)*
                 _ => ([generic_advance; 2], false),
             }
         };
     }
     fixed!(
-        (1, 2, 2, 5, 1, 3),
-        (1, 4, 4, 7, 2, 6),
-        (2, 4, 7, 8, 3, 10),
-        (2, 6, 6, 9, 2, 8),
-        (2, 8, 8, 14, 5, 18),
-        (3, 10, 10, 19, 5, 20),
-        (4, 14, 14, 26, 9, 35),
-        (6, 14, 22, 27, 11, 43)
+        (1, 2, 5, 1, 3),
+        (1, 4, 7, 2, 6),
+        (1, 4, 8, 3, 10),
+        (2, 6, 9, 2, 8),
+        (2, 8, 14, 5, 18),
+        (3, 10, 19, 5, 20),
+        (4, 14, 26, 9, 35),
+        (4, 14, 27, 11, 43)
     )
 }
 
@@ -371,7 +360,7 @@ impl Discrete {
         }
         let e = exponential(&augmented).map_err(|why| Error::Step(format!("the matrix exponential over a step of {h:e} s {why}")))?;
         let layout = Layout { states: n, inputs: m };
-        let (advance, _fixed) = advance(n, n, layout.len(), rows);
+        let (advance, _fixed) = advance(n, layout.len(), rows);
         let (phi, gamma) = (e.view((0, 0), (n, n)).into_owned(), e.view((0, n), (n, m)).into_owned());
         let slope = e.view((0, n + m), (n, m)) * h;
         if !slope.iter().all(|x| x.is_finite()) {
@@ -381,7 +370,6 @@ impl Discrete {
             transition: Panels::new(layout.widen(&phi, &gamma).as_view()),
             slope: Panels::new(slope.as_view()),
             layout,
-            rows,
             advance,
             #[cfg(test)]
             fixed: _fixed,
@@ -394,28 +382,11 @@ impl Discrete {
         Discrete::try_new(a, b, h, 0).unwrap_or_else(|why| panic!("{why}"))
     }
 
-    /// The same discretization with `before`'s rows over `z` after the transition's: each step
-    /// computes their products at its start with the state's, in the same pass over `z`, and
-    /// leaves them in its scratch after the state's panels (see [`Discrete::advance`]).
-    pub fn with_rows_before(self, before: &DMatrix<f64>) -> Discrete {
-        let wide = self.transition.to_matrix();
-        let (n, columns) = (self.layout.states, self.layout.len());
-        let rows = DMatrix::from_fn(n + before.nrows(), columns, |i, j| if i < n { wide[(i, j)] } else { before[(i - n, j)] });
-        let (advance, _fixed) = advance(n, rows.nrows(), columns, self.rows);
-        Discrete {
-            transition: Panels::new(rows.as_view()),
-            advance,
-            #[cfg(test)]
-            fixed: _fixed,
-            ..self
-        }
-    }
-
     /// `Φ` and `Γ` as matrices, for analysis.
     pub fn matrices(&self) -> (DMatrix<f64>, DMatrix<f64>) {
         let wide = self.transition.to_matrix();
         let l = self.layout;
-        (wide.view((0, 0), (l.states, l.states)).into_owned(), wide.view((0, l.states), (l.states, l.inputs)).into_owned())
+        (wide.columns(0, l.states).into_owned(), wide.columns(l.states, l.inputs).into_owned())
     }
 
     /// The same discretization with generic code throughout, to check the fixed-size code
@@ -445,10 +416,8 @@ impl Discrete {
     /// Replaces the state in `z = [x, u]` (see [`Layout`]) by `Φ x + Γ u`, plus `S u̇` when
     /// inputs have slopes, if that is finite, and then writes `M z` for the rows `M` of `then`
     /// (with the rows the discretization was made for: see [`Discrete::try_new`]); returns
-    /// whether it was finite (else nothing is written). `scratch` holds the transition's
-    /// panels for sizes without a fixed-size step, and afterwards, where rows were added
-    /// before (see [`Discrete::with_rows_before`]), their products at the start of the step
-    /// after the state's rows.
+    /// whether it was finite (else nothing is written). `scratch` holds the state's panels
+    /// for sizes without a fixed-size step.
     #[inline]
     pub fn advance(&self, z: &mut [f64], slopes: Option<&[f64]>, scratch: &mut [[f64; LANES]], then: Option<Then>) -> bool {
         self.advance[usize::from(slopes.is_some())](self, z, slopes, scratch, then)

@@ -5,21 +5,54 @@
 use nalgebra::DMatrix;
 
 use super::regions::{Law, Part, System};
-use crate::engine::Panels;
 use crate::model::Curve;
 
 /// The switching functions' arguments (a law's extension, extension rate or contact force,
 /// without its constant) and the intervals the region keeps them in: the coarse test's data.
-/// At a step's end the products hold the arguments (see [`Piecewise::argument_cells`]).
-#[derive(Debug)]
+/// At a step's end the products hold the arguments (see [`Piecewise::argument_cells`]); at
+/// its start they are summed from their rows' nonzero entries: a law reads a few coordinates,
+/// so that costs a fraction of a product of their rows.
+#[derive(Debug, Default)]
 pub(super) struct Arguments {
-    /// Their rows over `w = [x, u, 1]`, for their values at a step's start.
-    pub(super) rows: Panels,
+    /// `(index into w, entry)`, argument by argument, in the order of `w = [x, u, 1]`.
+    entries: Vec<(usize, f64)>,
+    /// Where each argument's entries end.
+    ends: Vec<usize>,
     /// Per argument `a`: `[low, high]` such that its switches are `a - low` and `high - a`
     /// (the same values as their rows' products), infinite where no switch bounds it.
     pub(super) bounds: Vec<(f64, f64)>,
     /// Per argument: `‖D g‖` for the state part `g` of its row, both its switches' weight.
     pub(super) weights: Vec<f64>,
+}
+
+impl Arguments {
+    /// Adds an argument with `row` over `w = [x, u, 1]`, its interval unbounded, its weight
+    /// `weight`.
+    pub(super) fn push(&mut self, row: &[f64], weight: f64) {
+        self.entries.extend(row.iter().copied().enumerate().filter(|(_, x)| *x != 0.0));
+        self.ends.push(self.entries.len());
+        self.bounds.push((f64::NEG_INFINITY, f64::INFINITY));
+        self.weights.push(weight);
+    }
+
+    /// Each argument at `w` into `values`: the dense row's sum, the zeros apart.
+    #[inline]
+    pub(super) fn evaluate(&self, w: &[f64], values: &mut [f64]) {
+        let mut start = 0;
+        for (value, &end) in values.iter_mut().zip(&self.ends) {
+            *value = self.entries[start..end].iter().map(|&(j, x)| x * w[j]).sum();
+            start = end;
+        }
+    }
+
+    /// Argument `k`'s row, `columns` long.
+    #[cfg(test)]
+    fn row(&self, k: usize, columns: usize) -> Vec<f64> {
+        let start = if k == 0 { 0 } else { self.ends[k - 1] };
+        let mut row = vec![0.0; columns];
+        self.entries[start..self.ends[k]].iter().for_each(|&(j, x)| row[j] = x);
+        row
+    }
 }
 
 /// What the coarse bound needs of a region's system.
@@ -107,11 +140,13 @@ pub(super) fn stays_inside(
     let data = arguments.bounds.iter().zip(reach).zip(start).zip(cells);
     data.into_iter().all(|(((&(low, high), &(r, rl_squared)), &a0), &cell)| {
         let a1 = ends[cell];
-        // Every distance less `r slopes` not negative and its square at least `(r L)²
-        // squares`, without branches or `min` (whose NaN rules would pass a NaN; the
-        // comparisons fail it).
+        // The lesser and the greater, a NaN in either place (a comparison with it is false),
+        // where every test below fails it.
+        let (least, most) = if a0 < a1 { (a0, a1) } else { (a1, a0) };
+        // Both distances less `r slopes` not negative and their squares at least `(r L)²
+        // squares`.
         let (need, reach) = (r * slopes, rl_squared * squares);
-        let margins = [a0 - low, high - a0, a1 - low, high - a1].map(|d| d - need);
+        let margins = [least - low - need, high - most - need];
         margins.iter().fold(true, |inside, &d| inside & (d >= 0.0) & (d * d >= reach))
     })
 }
@@ -151,9 +186,9 @@ mod tests {
                 regions.insert(p.region().clone());
                 let system = p.here().expect("the present region's system");
                 let products = system.ends.to_matrix();
-                let rows = system.arguments.rows.to_matrix();
                 for (k, &cell) in p.argument_cells.iter().enumerate() {
-                    assert_eq!(products.row(cell), rows.row(k), "{name}: argument {k} in region {:?}", p.region());
+                    let row = system.arguments.row(k, products.ncols());
+                    assert!(products.row(cell).iter().eq(&row), "{name}: argument {k} in region {:?}", p.region());
                 }
             }
             assert!(regions.len() > 3, "{name}: the kerb moves the model through {} regions only", regions.len());

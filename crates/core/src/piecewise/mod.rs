@@ -139,8 +139,8 @@ pub struct Piecewise {
     hidden_arguments: Vec<usize>,
     /// Per argument, where it is in the products.
     argument_cells: Vec<usize>,
-    /// The arguments at the start of a step, in panels.
-    arguments_at_start: Vec<[f64; LANES]>,
+    /// The arguments at the start of a step.
+    arguments_at_start: Vec<f64>,
     region: Region,
     recent: Option<Recent>,
     systems: BTreeMap<Region, Arc<System>>,
@@ -225,7 +225,7 @@ impl Piecewise {
             products,
             hidden_accelerations,
             accelerations,
-            arguments_at_start: vec![[0.0; LANES]; panels_for(argument_outputs.len())],
+            arguments_at_start: vec![0.0; argument_outputs.len()],
             hidden_arguments,
             argument_cells,
             systems: BTreeMap::new(),
@@ -236,7 +236,7 @@ impl Piecewise {
             next: vec![0.0; n + 2 * m + 1],
             slopes: vec![0.0; m + 1],
             at_start: vec![[0.0; LANES]; panels_for(n)],
-            scratch: vec![[0.0; LANES]; panels_for(n + argument_outputs.len())],
+            scratch: vec![[0.0; LANES]; panels_for(n)],
             ends_scratch: Vec::new(),
             terms: Terms::new(n),
         };
@@ -385,6 +385,7 @@ impl Piecewise {
         let (system, piece) = (&recent.system, &recent.piece);
         let w = &mut self.w;
         w[..n + m].copy_from_slice(&z[..n + m]);
+        system.arguments.evaluate(w, &mut self.arguments_at_start);
         let sloped = du.iter().any(|d| *d != 0.0);
         if sloped {
             self.slopes[..m].copy_from_slice(du);
@@ -402,9 +403,7 @@ impl Piecewise {
         }
         let ends = ends.as_flattened();
         let second = system.second_derivative_terms(w, ends, &self.accelerations, sloped.then_some(du));
-        // The step computed the arguments at its start with the state (see `Piecewise::piece`).
-        let start = &self.scratch.as_flattened()[n..];
-        if !stays_inside(&system.arguments, &piece.reach, start, ends, &self.argument_cells, second) {
+        if !stays_inside(&system.arguments, &piece.reach, &self.arguments_at_start, ends, &self.argument_cells, second) {
             return false;
         }
         z[..n].copy_from_slice(&w[..n]);
@@ -516,12 +515,12 @@ impl Piecewise {
 
     /// [`Piecewise::whole_step`]'s test of the piece from `self.w` to `self.next`.
     fn proved_whole(&mut self, system: &System, piece: &Piece, sloped: bool) -> bool {
-        system.arguments.rows.multiply(&self.w, &mut self.arguments_at_start, false);
+        system.arguments.evaluate(&self.w, &mut self.arguments_at_start);
         system.ends.multiply(&self.next, &mut self.ends_scratch, false);
         let ends = self.ends_scratch.as_flattened();
         let du = sloped.then_some(&self.slopes[..self.inputs]);
         let second = system.second_derivative_terms(&self.next, ends, &self.accelerations, du);
-        stays_inside(&system.arguments, &piece.reach, self.arguments_at_start.as_flattened(), ends, &self.argument_cells, second)
+        stays_inside(&system.arguments, &piece.reach, &self.arguments_at_start, ends, &self.argument_cells, second)
     }
 
     /// Whether no switching function of `system` reaches zero over the piece from `self.w` to
@@ -588,8 +587,6 @@ impl Piecewise {
         // A whole step computes the outputs with its last product.
         let rows = if level == 0 { system.ends.rows() } else { 0 };
         let discrete = Discrete::try_new(&system.a, &system.b, delta, rows)?;
-        // A whole step computes the switches' arguments at its start with its state.
-        let discrete = if level == 0 { discrete.with_rows_before(&system.arguments.rows.to_matrix()) } else { discrete };
         let bound = Bound::of(system, delta);
         // `|s''| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖ (1 + growth)` (with its roundoff), and the chord's least
         // value less `|s''| δ² / 8`.
@@ -619,14 +616,12 @@ impl Piecewise {
         Ok(())
     }
 
-    /// The present region's `A` and `B̃`, the rows a whole step multiplies before it (the
-    /// switches' arguments), and its ends, start and argument rows: what its steps multiply,
-    /// to check the fixed-size code with.
+    /// The present region's `A` and `B̃`, and its ends and start rows: what its steps
+    /// multiply, to check the fixed-size code with.
     #[cfg(test)]
-    pub(crate) fn present_products(&mut self) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, [NamedPanels; 3]) {
+    pub(crate) fn present_products(&mut self) -> (DMatrix<f64>, DMatrix<f64>, [NamedPanels; 2]) {
         let system = self.here().expect("the present region's system");
-        let products = [("ends", system.ends.clone()), ("start", system.start.clone()), ("arguments", system.arguments.rows.clone())];
-        (system.a.clone(), system.b.clone(), system.arguments.rows.to_matrix(), products)
+        (system.a.clone(), system.b.clone(), [("ends", system.ends.clone()), ("start", system.start.clone())])
     }
 
     /// `ẋ` at `z = [x, u]`, in the region `z` lies in (the right-hand side is continuous).

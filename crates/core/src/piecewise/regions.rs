@@ -278,13 +278,13 @@ impl Piecewise {
     pub(super) fn switches(&self, region: &Region, scale: &[f64]) -> (Vec<Switch>, Arguments, Vec<Vec<f64>>) {
         let (n, m) = (self.states, self.inputs);
         let mut switches = Vec::new();
-        let (mut rows, mut bounds, mut weights) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut arguments, mut rows) = (Arguments::default(), Vec::new());
         let weight_of = |row: &[f64]| row[..n].iter().zip(scale).map(|(w, d)| (w * d) * (w * d)).sum::<f64>().sqrt();
         // `row` is `sign` times the last argument plus its last entry: that argument's bound.
-        let mut add = |row: Vec<f64>, sign: f64, law: usize, part: Part, to: u16, bounds: &mut Vec<(f64, f64)>| {
+        let mut add = |row: Vec<f64>, sign: f64, law: usize, part: Part, to: u16, arguments: &mut Arguments| {
             let scaled: Vec<f64> = row[..n].iter().zip(scale).map(|(w, d)| w * d).collect();
             let weight = scaled.iter().map(|x| x * x).sum::<f64>().sqrt();
-            let bound = bounds.last_mut().expect("a switch's argument");
+            let bound = arguments.bounds.last_mut().expect("a switch's argument");
             if sign > 0.0 {
                 bound.0 = -row[n + m]
             } else {
@@ -292,12 +292,11 @@ impl Piecewise {
             }
             switches.push(Switch { weight, scaled, row, law, part, to, drift: Vec::new() });
         };
-        let mut argument = |row: &[f64], bounds: &mut Vec<(f64, f64)>| {
+        let mut argument = |row: &[f64], arguments: &mut Arguments| {
             let mut row = row.to_vec();
             row[n + m] = 0.0;
-            weights.push(weight_of(&row));
+            arguments.push(&row, weight_of(&row));
             rows.push(row);
-            bounds.push((f64::NEG_INFINITY, f64::INFINITY));
         };
         for (l, law) in self.laws.iter().enumerate() {
             let segments = [region[3 * l] as usize, region[3 * l + 1] as usize];
@@ -306,12 +305,12 @@ impl Piecewise {
                 [(Part::Stiffness, &law.extension), (Part::Damping, &law.rate)].into_iter().zip(curves.into_iter().zip(&segments))
             {
                 let Some(curve) = curve.filter(|c| !c.breakpoints.is_empty()) else { continue };
-                argument(row, &mut bounds);
+                argument(row, &mut arguments);
                 if i > 0 {
-                    add(shifted(row, 1.0, -curve.breakpoints[i - 1]), 1.0, l, part, (i - 1) as u16, &mut bounds);
+                    add(shifted(row, 1.0, -curve.breakpoints[i - 1]), 1.0, l, part, (i - 1) as u16, &mut arguments);
                 }
                 if i < curve.breakpoints.len() {
-                    add(shifted(row, -1.0, curve.breakpoints[i]), -1.0, l, part, (i + 1) as u16, &mut bounds);
+                    add(shifted(row, -1.0, curve.breakpoints[i]), -1.0, l, part, (i + 1) as u16, &mut arguments);
                 }
             }
             if let Some(load) = law.static_load {
@@ -319,17 +318,16 @@ impl Piecewise {
                 let (k, k0) = (law.stiffness.slopes[segments[0]], law.stiffness.offsets[segments[0]]);
                 let (c, c0) = law.damping.as_ref().map_or((0.0, 0.0), |d| (d.slopes[segments[1]], d.offsets[segments[1]]));
                 let mut row: Vec<f64> = law.extension.iter().zip(&law.rate).map(|(e, v)| -(k * e + (c + law.rayleigh) * v)).collect();
-                argument(&row, &mut bounds);
+                argument(&row, &mut arguments);
                 row[n + m] += load - k0 - c0;
                 let touching = region[3 * l + 2] == 1;
                 if !touching {
                     row.iter_mut().for_each(|x| *x = -*x);
                 }
-                add(row, if touching { 1.0 } else { -1.0 }, l, Part::Contact, u16::from(!touching), &mut bounds);
+                add(row, if touching { 1.0 } else { -1.0 }, l, Part::Contact, u16::from(!touching), &mut arguments);
             }
         }
-        let dense = DMatrix::from_fn(rows.len(), n + m + 1, |r, j| rows[r][j]);
-        (switches, Arguments { rows: Panels::new(dense.as_view()), bounds, weights }, rows)
+        (switches, arguments, rows)
     }
 }
 
