@@ -136,7 +136,7 @@ fn build_libraries(selected: &[Platform], quiet: bool) -> Result<Vec<platform::L
     for &p in selected {
         // Progress on stderr: the commands that package for a run print their results on stdout.
         if !quiet {
-            eprint!("{:<9} {:<42} ", p.folder(), p.targets().join(", "));
+            eprint!("{:<13} {:<42} ", p.folder(), p.targets().join(", "));
         }
         let start = std::time::Instant::now();
         let source = match &runtime {
