@@ -124,6 +124,24 @@ pub(super) fn argument_parts(laws: &[Law]) -> impl Iterator<Item = (usize, Part)
     })
 }
 
+/// Where each of some quantities is in a step's products: at its output's place where
+/// `outputs` has one, else in a row of its own from `first_own` on; and which of them have
+/// rows of their own.
+pub(super) fn cells(outputs: &[Option<usize>], first_own: usize) -> (Vec<usize>, Vec<usize>) {
+    let own: Vec<usize> = (0..outputs.len()).filter(|&k| outputs[k].is_none()).collect();
+    let mut own_row = first_own;
+    let cells = outputs
+        .iter()
+        .map(|o| {
+            o.unwrap_or_else(|| {
+                own_row += 1;
+                own_row - 1
+            })
+        })
+        .collect();
+    (cells, own)
+}
+
 /// The coarse test: whether every switch, of an argument `a` in `[low, high]` with its values
 /// `start` at a piece's start and in `ends` at `cells` at its end, is at least its reach `r`
 /// times `L ‖D⁻¹ ẋ(h)‖ + Σ_j ‖D⁻¹ B_j‖ |u̇_j|` at both ([`System::second_derivative_terms`]

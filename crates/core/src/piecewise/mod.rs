@@ -141,6 +141,8 @@ pub struct Piecewise {
     argument_cells: Vec<usize>,
     /// The arguments at the start of a step.
     arguments_at_start: Vec<f64>,
+    /// How many cells the products take (see [`Piecewise::ends_len`]).
+    ends_len: usize,
     region: Region,
     recent: Option<Recent>,
     systems: BTreeMap<Region, Arc<System>>,
@@ -194,7 +196,7 @@ impl Piecewise {
         let dof = model.dof();
         let products: Vec<usize> = (0..model.outputs.len()).filter(|&o| model.outputs[o].quantity.state(dof).is_none()).collect();
         let output_of = |quantity: Quantity| products.iter().position(|&o| model.outputs[o].quantity == quantity);
-        let hidden_accelerations: Vec<usize> = (0..dof).filter(|&i| output_of(Quantity::Acceleration(i)).is_none()).collect();
+        let acceleration_outputs: Vec<Option<usize>> = (0..dof).map(|i| output_of(Quantity::Acceleration(i))).collect();
         // An extension or extension rate is the element's deflection or deflection rate, row
         // for row, where the model outputs it.
         let argument_outputs: Vec<Option<usize>> = coarse::argument_parts(&laws)
@@ -204,16 +206,9 @@ impl Piecewise {
                 Part::Contact => None,
             })
             .collect();
-        let hidden_arguments: Vec<usize> = (0..argument_outputs.len()).filter(|&k| argument_outputs[k].is_none()).collect();
-        let after_outputs = |k: usize, hidden: &[usize], offset: usize| offset + hidden.iter().position(|&h| h == k).unwrap_or(0);
-        let accelerations = (0..dof)
-            .map(|i| output_of(Quantity::Acceleration(i)).unwrap_or_else(|| after_outputs(i, &hidden_accelerations, products.len())))
-            .collect();
-        let argument_cells: Vec<usize> = (0..argument_outputs.len())
-            .map(|k| {
-                argument_outputs[k].unwrap_or_else(|| after_outputs(k, &hidden_arguments, products.len() + hidden_accelerations.len()))
-            })
-            .collect();
+        let (accelerations, hidden_accelerations) = coarse::cells(&acceleration_outputs, products.len());
+        let (argument_cells, hidden_arguments) = coarse::cells(&argument_outputs, products.len() + hidden_accelerations.len());
+        let ends_len = LANES * panels_for(products.len() + hidden_accelerations.len() + hidden_arguments.len());
         let mut piecewise = Piecewise {
             model: model.clone(),
             parameters: parameters.to_vec(),
@@ -237,11 +232,11 @@ impl Piecewise {
             slopes: vec![0.0; m + 1],
             at_start: vec![[0.0; LANES]; panels_for(n)],
             scratch: vec![[0.0; LANES]; panels_for(n)],
-            ends_scratch: Vec::new(),
+            ends_scratch: vec![[0.0; LANES]; ends_len / LANES],
+            ends_len,
             terms: Terms::new(n),
         };
         piecewise.w[n + m] = 1.0;
-        piecewise.ends_scratch = vec![[0.0; LANES]; piecewise.ends_len() / LANES];
         piecewise.region = piecewise.region_at(&piecewise.w.clone());
         Some(piecewise)
     }
@@ -344,7 +339,7 @@ impl Piecewise {
     /// How many cells after `z` a step writes (see [`System::ends`]): the outputs that are
     /// not states.
     pub fn ends_len(&self) -> usize {
-        LANES * panels_for(self.products.len() + self.hidden_accelerations.len() + self.hidden_arguments.len())
+        self.ends_len
     }
 
     /// Advances `z = [x, u]` by `h` with the inputs' slopes `du`, exactly across every crossing,

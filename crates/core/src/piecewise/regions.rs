@@ -8,8 +8,8 @@ use nalgebra::{DMatrix, DVector};
 use super::coarse::{Arguments, Coarse};
 use super::{MOST_REGIONS, Piecewise, Region, dot};
 use crate::assembly::{ElementValues, StateSpace, element_values};
-use crate::engine::Panels;
 use crate::engine::balancing::balance;
+use crate::engine::{Layout, Panels};
 use crate::error::{Error, Result};
 use crate::model::{Curve, InputKind, Model, Quantity};
 
@@ -253,7 +253,7 @@ impl Piecewise {
         }
         // The accelerations and switches' arguments the coarse test needs and no output gives,
         // after the outputs.
-        let rates = wide_rates(&ss.a, &b);
+        let rates = Layout { states: n, inputs: m + 1 }.widen(&ss.a, &b);
         let hidden: Vec<Vec<f64>> = self.hidden_accelerations.iter().map(|&i| rates.row(dof + i).iter().copied().collect()).collect();
         let arguments_hidden = self.hidden_arguments.iter().map(|&k| argument_rows[k].clone());
         let rows: Vec<Vec<f64>> =
@@ -281,9 +281,10 @@ impl Piecewise {
         let (mut arguments, mut rows) = (Arguments::default(), Vec::new());
         let weight_of = |row: &[f64]| row[..n].iter().zip(scale).map(|(w, d)| (w * d) * (w * d)).sum::<f64>().sqrt();
         // `row` is `sign` times the last argument plus its last entry: that argument's bound.
+        // Its weight is its argument's: the same state part but for the sign.
         let mut add = |row: Vec<f64>, sign: f64, law: usize, part: Part, to: u16, arguments: &mut Arguments| {
             let scaled: Vec<f64> = row[..n].iter().zip(scale).map(|(w, d)| w * d).collect();
-            let weight = scaled.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let weight = *arguments.weights.last().expect("a switch's argument");
             let bound = arguments.bounds.last_mut().expect("a switch's argument");
             if sign > 0.0 {
                 bound.0 = -row[n + m]
@@ -329,12 +330,6 @@ impl Piecewise {
         }
         (switches, arguments, rows)
     }
-}
-
-/// `[A | B̃]`, whose rows are `ẋ` over `w = [x, u, 1]`.
-fn wide_rates(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
-    let n = a.nrows();
-    DMatrix::from_fn(n, n + b.ncols(), |i, j| if j < n { a[(i, j)] } else { b[(i, j - n)] })
 }
 
 impl Law {
