@@ -124,7 +124,7 @@ pub(super) fn argument_parts(laws: &[Law]) -> impl Iterator<Item = (usize, Part)
     })
 }
 
-/// Where each of some quantities is in a step's products: at its output's place where
+/// Where each of the switches' arguments is in a step's products: at its output's place where
 /// `outputs` has one, else in a row of its own from `first_own` on; and which of them have
 /// rows of their own.
 pub(super) fn cells(outputs: &[Option<usize>], first_own: usize) -> (Vec<usize>, Vec<usize>) {

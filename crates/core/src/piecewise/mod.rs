@@ -129,13 +129,10 @@ pub struct Piecewise {
     inputs: usize,
     /// The model's outputs that are not states, in the order of a simulator's products.
     products: Vec<usize>,
-    /// The coordinates whose acceleration no output gives: rows of the products after the
-    /// outputs, for the coarse bound.
-    hidden_accelerations: Vec<usize>,
-    /// Per coordinate, where its acceleration is in the products.
+    /// Per coordinate, where its acceleration output is in the products.
     accelerations: Vec<usize>,
-    /// The switches' arguments (see [`regions::Arguments`]) that no output gives: rows of the
-    /// products after the hidden accelerations.
+    /// The switches' arguments (see [`coarse::Arguments`]) that no output gives: rows of the
+    /// products after the outputs.
     hidden_arguments: Vec<usize>,
     /// Per argument, where it is in the products.
     argument_cells: Vec<usize>,
@@ -196,7 +193,8 @@ impl Piecewise {
         let dof = model.dof();
         let products: Vec<usize> = (0..model.outputs.len()).filter(|&o| model.outputs[o].quantity.state(dof).is_none()).collect();
         let output_of = |quantity: Quantity| products.iter().position(|&o| model.outputs[o].quantity == quantity);
-        let acceleration_outputs: Vec<Option<usize>> = (0..dof).map(|i| output_of(Quantity::Acceleration(i))).collect();
+        // A model outputs every coordinate's acceleration (see `Model::outputs`).
+        let accelerations = (0..dof).map(|i| output_of(Quantity::Acceleration(i)).expect("an acceleration output")).collect();
         // An extension or extension rate is the element's deflection or deflection rate, row
         // for row, where the model outputs it.
         let argument_outputs: Vec<Option<usize>> = coarse::argument_parts(&laws)
@@ -206,9 +204,8 @@ impl Piecewise {
                 Part::Contact => None,
             })
             .collect();
-        let (accelerations, hidden_accelerations) = coarse::cells(&acceleration_outputs, products.len());
-        let (argument_cells, hidden_arguments) = coarse::cells(&argument_outputs, products.len() + hidden_accelerations.len());
-        let ends_len = LANES * panels_for(products.len() + hidden_accelerations.len() + hidden_arguments.len());
+        let (argument_cells, hidden_arguments) = coarse::cells(&argument_outputs, products.len());
+        let ends_len = LANES * panels_for(products.len() + hidden_arguments.len());
         let mut piecewise = Piecewise {
             model: model.clone(),
             parameters: parameters.to_vec(),
@@ -218,7 +215,6 @@ impl Piecewise {
             states: n,
             inputs: m,
             products,
-            hidden_accelerations,
             accelerations,
             arguments_at_start: vec![0.0; argument_outputs.len()],
             hidden_arguments,

@@ -8,8 +8,8 @@ use nalgebra::{DMatrix, DVector};
 use super::coarse::{Arguments, Coarse};
 use super::{MOST_REGIONS, Piecewise, Region, dot};
 use crate::assembly::{ElementValues, StateSpace, element_values};
+use crate::engine::Panels;
 use crate::engine::balancing::balance;
-use crate::engine::{Layout, Panels};
 use crate::error::{Error, Result};
 use crate::model::{Curve, InputKind, Model, Quantity};
 
@@ -251,13 +251,9 @@ impl Piecewise {
         for s in &mut switches {
             s.drift = carried(&s.row[..n], &magnitudes);
         }
-        // The accelerations and switches' arguments the coarse test needs and no output gives,
-        // after the outputs.
-        let rates = Layout { states: n, inputs: m + 1 }.widen(&ss.a, &b);
-        let hidden: Vec<Vec<f64>> = self.hidden_accelerations.iter().map(|&i| rates.row(dof + i).iter().copied().collect()).collect();
+        // The switches' arguments the coarse test needs and no output gives, after the outputs.
         let arguments_hidden = self.hidden_arguments.iter().map(|&k| argument_rows[k].clone());
-        let rows: Vec<Vec<f64>> =
-            self.products.iter().map(|&o| outputs.row(o).iter().copied().collect()).chain(hidden).chain(arguments_hidden).collect();
+        let rows: Vec<Vec<f64>> = self.products.iter().map(|&o| outputs.row(o).iter().copied().collect()).chain(arguments_hidden).collect();
         let ends = DMatrix::from_fn(rows.len(), n + m + 1, |r, j| rows[r][j]);
         let a2 = &ss.a * &ss.a;
         let ab = &ss.a * &b;
