@@ -1,6 +1,7 @@
 //! `cargo bench --bench ride`: `ride` under white road velocity by the exact covariance
-//! against the same ride by quadrature, per model (time per full set of metrics, and the
-//! largest disagreement beside the two error estimates), and `report`'s ride tables.
+//! (wheelbase delays included) against the same ride by quadrature, per model and tracks
+//! (time per full set of metrics, and the largest disagreement beside the two error
+//! estimates).
 
 use std::time::Instant;
 
@@ -22,11 +23,22 @@ fn time(runs: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn main() {
-    println!("{:<16} {:>12} {:>12} {:>9} {:>12} {:>12}", "model", "exact (s)", "quadr. (s)", "speed-up", "max |Δ|/rms", "max est.");
-    for name in ["QuarterCar1DOF", "QuarterCar2DOF", "HalfCar"] {
+    println!(
+        "{:<16} {:<12} {:>12} {:>12} {:>9} {:>12} {:>12}",
+        "model", "tracks", "exact (s)", "quadr. (s)", "speed-up", "max |Δ|/rms", "max est."
+    );
+    let cases = [
+        ("QuarterCar1DOF", Tracks::Independent),
+        ("QuarterCar2DOF", Tracks::Independent),
+        ("HalfCar", Tracks::Independent),
+        ("BicycleCar", Tracks::Independent),
+        ("FullCar", Tracks::Independent),
+        ("FullCar", Tracks::Identical),
+    ];
+    for (name, tracks) in cases {
         let model = &ride::with_driver(&models::load(name).unwrap(), 0.4, 0.35).unwrap();
         let p = model.defaults();
-        let new = || Ride::new(model, &p, 256e-6, 20.0, Tracks::Independent, (None, None)).unwrap();
+        let new = || Ride::new(model, &p, 256e-6, 20.0, tracks, (None, None)).unwrap();
         let exact = time(21, || drop(ride::metrics(model, &p, &new())));
         let quadrature = time(5, || drop(ride::metrics(model, &p, &new().by_quadrature())));
         let (a, b) = (ride::metrics(model, &p, &new()), ride::metrics(model, &p, &new().by_quadrature()));
@@ -39,6 +51,10 @@ fn main() {
                 }
             }
         }
-        println!("{name:<16} {exact:>12.3e} {quadrature:>12.3e} {:>8.0}x {worst:>12.2e} {estimate:>12.2e}", quadrature / exact);
+        let tracks = format!("{tracks:?}");
+        println!(
+            "{name:<16} {tracks:<12} {exact:>12.3e} {quadrature:>12.3e} {:>8.0}x {worst:>12.2e} {estimate:>12.2e}",
+            quadrature / exact
+        );
     }
 }

@@ -133,9 +133,12 @@ fn outputs_that_follow_a_road_of_waviness_two_have_no_rms() {
     assert!(matches!(coherent.rms(deflection, false), Rms::Finite { .. }));
 }
 
-/// Under white road velocity the quarter cars and the half car (one road per track, tracks
-/// independent or identical) are finite systems driven by white noise, and `ride` takes their
-/// exact covariance, Wk's states appended; the same ride by quadrature must agree with it
+/// Under white road velocity every car on independent or identical tracks is a finite system
+/// driven by white noise and its delayed copies (the bicycle and full cars' rear wheels), and
+/// `ride` takes its exact covariance, Wk's states appended. (The full car is checked against
+/// scipy's integral of its cross spectra in tests/python/test_full_car.py instead: there the
+/// quadrature misses its own estimate, by 2.5e-8 against 2.6e-9 on a suspension's warp, where
+/// the closed form and scipy agree to 1e-15.) The same ride by quadrature must agree with it
 /// within the two error estimates (each doubled, an estimate being an estimate), on every
 /// metric, at the defaults and at parameters scaled by factors in [0.5, 2).
 #[test]
@@ -151,6 +154,7 @@ fn the_exact_covariance_agrees_with_quadrature() {
         ("QuarterCar2DOF", Tracks::Independent),
         ("HalfCar", Tracks::Independent),
         ("HalfCar", Tracks::Identical),
+        ("BicycleCar", Tracks::Independent),
     ] {
         let model = &ride::with_driver(&models::load(name).unwrap(), 0.4, 0.35).unwrap();
         for case in 0..3 {
@@ -176,9 +180,8 @@ fn the_exact_covariance_agrees_with_quadrature() {
             }
         }
     }
-    // A band, or wheels one behind the other, leave the quadrature.
-    let qc = &models::load("QuarterCar2DOF").unwrap();
-    let method = |m: &Model, band| Ride::new(m, &m.defaults(), 256e-6, 20.0, Tracks::Independent, band).unwrap().method();
-    assert!(method(qc, (None, Some(40.0))).starts_with("adaptive"));
-    assert!(method(&models::load("BicycleCar").unwrap(), (None, None)).starts_with("adaptive"));
+    // A band, or tracks partly coherent, leave the quadrature.
+    let method = |m: &Model, tracks, band| Ride::new(m, &m.defaults(), 256e-6, 20.0, tracks, band).unwrap().method();
+    assert!(method(&models::load("QuarterCar2DOF").unwrap(), Tracks::Independent, (None, Some(40.0))).starts_with("adaptive"));
+    assert!(method(&models::load("FullCar").unwrap(), Tracks::Isotropic { width: 1.45 }, (None, None)).starts_with("adaptive"));
 }

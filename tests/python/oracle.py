@@ -303,13 +303,14 @@ def random_parameters(model, rng):
     return p
 
 
-def ride(model, p, cls, speed, outputs, f_max=None, coherent=False, f_min=None):
+def ride(model, p, cls, speed, outputs, f_max=None, coherent=False, f_min=None, weight=None):
     """RMS of every output on an ISO 8608 road, and the relative error estimate of each:
     white road velocity of intensity q = 2 pi^2 n0^2 Gd v (from f_min up to f_max Hz if given), the
     wheels on a track seeing one profile, each delayed by its distance behind the foremost;
-    tracks uncorrelated unless coherent; every output's static response to each track's
-    elevation must be 0 unless f_min is given (else its RMS is infinite). driver.a is the body point 0.4 m ahead and 0.35 m left
-    of the centre of gravity (the CLI's default --seat). The spectrum is integrated by adaptive
+    tracks uncorrelated unless coherent; every output's static responses to each track's
+    elevation must sum to 0 unless f_min is given (else its RMS is infinite). driver.a is the body point 0.4 m ahead and 0.35 m left
+    of the centre of gravity (the CLI's default --seat). weight(f), if given, a frequency weighting
+    (of f in Hz) whose squared magnitude multiplies every spectrum. The spectrum is integrated by adaptive
     Gauss-Legendre quadrature between the poles' magnitudes and to infinity."""
     m = Model(model, p)
     A, B = m.state_space()
@@ -337,18 +338,33 @@ def ride(model, p, cls, speed, outputs, f_max=None, coherent=False, f_min=None):
     # (Without springs on the road there is no elevation part, and A may be singular.)
     r = 2 * m.roads  # the road inputs come first, the actuator forces after them
     CAb = np.linalg.solve(Ab.T, Cb.T).T if B[:, 0:r:2].any() else np.zeros_like(Cb)
-    # Above f_min > 0 the static gain's 1/s is integrable, and kept.
-    gain = Dy[:, 0:r:2] - CAb @ Bb[:, 0:r:2] if f_min is not None and B[:, 0:r:2].any() else np.zeros_like(Dy[:, 0:r:2])
+    # The static gain's 1/s is kept: above f_min > 0 it is integrable; from 0, where a track's
+    # gains sum to 0, its roads' terms sum to g_j (e^{-iw tau_j} - e^{-iw T}) / (iw) with T the
+    # track's last delay, = g_j (T - tau_j) sinc e^{...}: 0 unless the track's wheels are at
+    # different delays (a full car's warp and pitch under one track's profile).
+    gain = Dy[:, 0:r:2] - CAb @ Bb[:, 0:r:2] if B[:, 0:r:2].any() else np.zeros_like(Dy[:, 0:r:2])
+    last = {t: max(d for d, u in zip(delays, tracks) if u == t) for t in set(tracks)}
+
+    def steps(w, j):
+        """The elevation's 1/(iw) per road j, e^{-iw tau_j} / (iw), or from 0 its difference with
+        the track's last wheel's, in a form without cancellation."""
+        if f_min is not None:
+            return np.exp(-1j * w * delays[j]) / (1j * w)
+        span = last[tracks[j]] - delays[j]
+        return np.exp(-1j * w * (delays[j] + last[tracks[j]]) / 2) * span * np.sinc(w * span / (2 * np.pi))
 
     def spectrum(w):
         """At an array of frequencies: shape (len(w), outputs)."""
         w = np.asarray(w, dtype=float)
         x = np.linalg.solve(1j * w[:, None, None] * np.eye(2 * m.n) - Ab, np.broadcast_to(Bb, (len(w),) + Bb.shape))
-        h = CAb @ x[:, :, 0:r:2] + Cb @ x[:, :, 1:r:2] + Dy[:, 1:r:2] + gain / (1j * w[:, None, None])
+        h = CAb @ x[:, :, 0:r:2] + Cb @ x[:, :, 1:r:2] + Dy[:, 1:r:2]
         total = np.zeros((len(w), len(outputs)))
         for t in set(tracks):
-            s = sum(h[:, :, j] * np.exp(-1j * w * delays[j])[:, None] for j in range(m.roads) if tracks[j] == t)
+            s = sum(h[:, :, j] * np.exp(-1j * w * delays[j])[:, None] + gain[:, j] * steps(w, j)[:, None]
+                    for j in range(m.roads) if tracks[j] == t)
             total += np.abs(s) ** 2
+        if weight is not None:
+            total *= np.abs(weight(w / (2 * np.pi))[:, None]) ** 2
         return total
 
     poles = np.abs(np.linalg.eigvals(A))

@@ -13,6 +13,7 @@ import scipy.integrate
 import cli
 import fmus
 import oracle
+from test_simulate import wk
 
 CORNERS = ["front.left", "front.right", "rear.left", "rear.right"]
 
@@ -148,3 +149,34 @@ def test_full_car_ride_equals_the_cross_spectral_oracle(coherent):
     # The coherent road cannot roll a car whose tracks are one profile, but for b1 != b2.
     if coherent:
         assert out["metrics"]["body.rollAcc"]["rms"] < 0.2 * out["metrics"]["body.pitchAcc"]["rms"]
+
+
+@pytest.mark.parametrize("model, tracks, speed", [
+    ("FullCar", "independent", 80 / 3.6),
+    ("FullCar", "identical", 30 / 3.6),
+    ("BicycleCar", "independent", 10.0),
+])
+def test_white_ride_with_wheelbase_delays_equals_the_spectral_oracle(model, tracks, speed):
+    """White road velocity to infinity, the rear wheels the front ones' delayed copies: ride
+    takes it in closed form (Lyapunov solutions and cross terms carried by e^{A tau}), which
+    must equal scipy's integral of the cross spectra from 0 to infinity, Wk-weighted too,
+    within the two error estimates (each doubled) on every metric. The oracle keeps each
+    wheel's static response to its track's elevation, which the delay leaves in a
+    suspension's warp and a tire's load."""
+    out = cli.json_of("ride", model, "--road-class", "C", "--speed", speed, "--white", "--tracks", tracks)
+    assert out["integration"]["method"].startswith("exact"), out["integration"]
+    reported = out["integration"]["largest_estimated_relative_error"]
+    p = oracle.parameters(model)
+    # A tire's damping on the road feeds its velocity through: no finite RMS unweighted.
+    names = [n for n in out["metrics"] if out["metrics"][n]["rms"] is not None]
+    coherent = tracks == "identical"
+    plain, plain_error = oracle.ride(model, p, "C", speed, names, coherent=coherent)
+    weighted_names = [n for n in out["metrics"] if out["metrics"][n].get("rms_wk") is not None]
+    assert "driver.a" in weighted_names
+    weighted, weighted_error = oracle.ride(model, p, "C", speed, weighted_names, coherent=coherent, weight=wk)
+    for name in names:
+        bound = 2 * (reported + plain_error[name]) + 1e-14
+        assert out["metrics"][name]["rms"] == pytest.approx(plain[name], rel=bound), name
+    for name in weighted_names:
+        bound = 2 * (reported + weighted_error[name]) + 1e-14
+        assert out["metrics"][name]["rms_wk"] == pytest.approx(weighted[name], rel=bound), name

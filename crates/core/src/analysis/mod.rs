@@ -2,6 +2,7 @@
 //! steady states, the white-noise response (modal-diagonal and exact), and ride comfort on
 //! ISO 8608 roads.
 
+mod covariance;
 pub mod equivalent;
 pub mod harmonic;
 pub mod quadrature;

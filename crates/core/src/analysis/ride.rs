@@ -3,23 +3,22 @@
 //! distance behind the foremost wheel; different tracks are uncorrelated, identical, or two
 //! lines of an isotropic surface ([`crate::road::Tracks`]).
 //!
-//! Under white road velocity with every group of coherent roads at one delay (a quarter car,
-//! a half car on independent or identical tracks) the car is a finite linear system driven
-//! by white noise, and mean squares are its exact stationary covariance (Lyapunov), the Wk
-//! filter appended as states. Otherwise (a band, wheelbase delays, partial coherence) they are
-//! integrals of the output spectrum over frequency, computed by adaptive Gauss–Kronrod
-//! quadrature on panels between the natural frequencies and a mapped tail to infinity,
-//! refined until the estimated error is below `RELATIVE_TOLERANCE` of the value.
+//! Under white road velocity on independent or identical tracks the car is a finite linear
+//! system driven by white noise and its delayed copies, and mean squares are its exact
+//! stationary covariance ([`super::covariance`]: Lyapunov solutions, the delays' cross terms
+//! carried by `e^{Aτ}`), the Wk filter appended as states. Otherwise (a band, partial
+//! coherence) they are integrals of the output spectrum over frequency, computed by adaptive
+//! Gauss–Kronrod quadrature on panels between the natural frequencies and a mapped tail to
+//! infinity, refined until the estimated error is below `RELATIVE_TOLERANCE` of the value.
 
 use std::f64::consts::PI;
-use std::sync::OnceLock;
 
 use nalgebra::{Complex, DMatrix, DVector};
 
+use super::covariance::Covariance;
 use super::quadrature::{self, Integral};
 use super::weighting;
 use crate::assembly::{ElementValues, Mechanics, Modes, StateSpace, element_values};
-use crate::engine::lyapunov::{self, Sylvester};
 use crate::error::{Error, Result};
 use crate::model::{ElementKind, Expr, InputKind, Model, Motion, Point, Quantity};
 use crate::road::{Tracks, coherence};
@@ -79,108 +78,6 @@ pub struct Ride {
     band_omega: (Option<f64>, Option<f64>),
     natural: Vec<f64>,
     covariance: Option<Covariance>,
-}
-
-/// The exact stationary covariance of the car driven by one white road velocity per cluster
-/// of roads, the clusters uncorrelated, and no rigid-body mode (so `A` is invertible).
-struct Covariance {
-    /// Per cluster, the input per unit road velocity `B̃ = A⁻¹ B_z + B_v` over its roads: the
-    /// elevation's `(s − A)⁻¹ B_z / s` is `(s − A)⁻¹ A⁻¹ B_z − A⁻¹ B_z / s`, and the static gain
-    /// `(D_z − C A⁻¹ B_z) / s` that the second term leaves is 0 for the outputs that do not
-    /// drift ([`drifts`]), the only ones asked.
-    b: DMatrix<f64>,
-    /// Road-velocity feedthrough `D_v` per output and cluster.
-    d: DMatrix<f64>,
-    /// `A P + P Aᵀ + B̃ B̃ᵀ = 0`: the covariance per unit intensity.
-    p: DMatrix<f64>,
-    /// `A X + X A_wᵀ + R = 0`, the cross covariance of the car's and Wk's states.
-    cross: Sylvester,
-    /// `max |λi + λj| / min |λi + λj|` over the eigenvalues of `A` and `A_w`: the condition
-    /// number of the Lyapunov and Sylvester operators, by which their solutions' roundoff
-    /// may grow (a stiff tire, a huge damper: measured up to 1e-5 on the stress set).
-    conditioning: f64,
-}
-
-/// Wk as a balanced state space `(A_w, b_w, c_w)` (its `D` is 0: the low pass is strictly
-/// proper), with `g = W_o b_w` and `h = b_wᵀ W_o b_w` from its observability Gramian
-/// `A_wᵀ W_o + W_o A_w + c_wᵀ c_w = 0`: for any `A_w Y + Y A_wᵀ + R = 0`, `c_w Y c_wᵀ =
-/// tr(W_o R)`, so a weighted variance needs no Lyapunov solve of its own.
-struct Wk {
-    a: DMatrix<f64>,
-    b: DMatrix<f64>,
-    g: DMatrix<f64>,
-    h: f64,
-}
-
-fn wk() -> &'static Wk {
-    static WK: OnceLock<Wk> = OnceLock::new();
-    WK.get_or_init(|| {
-        let (a, b, c, d) = weighting::wk_state_space();
-        assert_eq!(d, 0.0, "Wk is strictly proper");
-        let (a, scale) = crate::engine::balancing::balance(&a);
-        let b = DMatrix::from_fn(b.nrows(), 1, |i, _| b[(i, 0)] / scale[i]);
-        let c = DMatrix::from_fn(1, c.ncols(), |_, j| c[(0, j)] * scale[j]);
-        let gramian = lyapunov::continuous(&a.transpose(), &(c.transpose() * &c)).expect("a stable filter");
-        let g = &gramian * &b;
-        let h = (b.transpose() * &g)[(0, 0)];
-        Wk { a, b, g, h }
-    })
-}
-
-impl Covariance {
-    fn new(ss: &StateSpace, road_inputs: &[(usize, usize)], clusters: &[(f64, usize, Vec<usize>)]) -> Option<Covariance> {
-        let n = ss.a.nrows();
-        // A⁻¹ B_z as A X − B_z = 0, balanced and refined: a stiff tire or a huge damper
-        // leaves A ill-conditioned, and a plain solve would lose digits to it.
-        let inverse = Sylvester::new(&ss.a, &DMatrix::zeros(1, 1));
-        let mut b = DMatrix::zeros(n, clusters.len());
-        let mut d = DMatrix::zeros(ss.d.nrows(), clusters.len());
-        for (k, (_, _, roads)) in clusters.iter().enumerate() {
-            for &j in roads {
-                let (z, v) = road_inputs[j];
-                let mut column = inverse.solve(&-ss.b.columns(z, 1).clone_owned())?;
-                column += ss.b.column(v);
-                let mut bk = b.column_mut(k);
-                bk += column;
-                let mut dk = d.column_mut(k);
-                dk += ss.d.column(v);
-            }
-        }
-        let p = lyapunov::continuous(&ss.a, &(&b * b.transpose()))?;
-        let cross = Sylvester::new(&ss.a, &wk().a);
-        let eigenvalues: Vec<Complex<f64>> =
-            ss.a.complex_eigenvalues().iter().chain(wk().a.complex_eigenvalues().iter()).copied().collect();
-        let sums = eigenvalues.iter().flat_map(|a| eigenvalues.iter().map(move |b| (a + b).norm()));
-        let (low, high) = sums.fold((f64::INFINITY, 0.0_f64), |(lo, hi), s| (lo.min(s), hi.max(s)));
-        Some(Covariance { b, d, p, cross, conditioning: high / low })
-    }
-
-    /// The variance per unit intensity of output `y = c x + d w`, Wk-weighted or not, and an
-    /// estimate of its relative roundoff: `N² ε κ Σ|c_i||P_ij||c_j| / σ²` over the `N` states,
-    /// `κ` the operators' conditioning (the bound of an unrefined solve; the refinement
-    /// usually does far better, but not on every stiff case).
-    fn variance(&self, c: &DMatrix<f64>, output: usize, weighted: bool) -> (f64, f64) {
-        let roundoff = |c: &DMatrix<f64>, p: &DMatrix<f64>, states: usize| {
-            let variance = (c * p * c.transpose())[(0, 0)];
-            let size = (c.abs() * p.abs() * c.abs().transpose())[(0, 0)];
-            (variance, (states * states) as f64 * f64::EPSILON * self.conditioning * size / variance)
-        };
-        let d = self.d.row(output);
-        if !weighted {
-            return roundoff(c, &self.p, self.p.nrows());
-        }
-        // With the filter's states appended, [[A, 0], [b_w c, A_w]] and input [B̃; b_w d]: the
-        // car's block is P, the cross block X solves A X + X A_wᵀ + (P cᵀ + B̃ dᵀ) b_wᵀ = 0 and
-        // the filter's block Y solves A_w Y + Y A_wᵀ + R = 0, R = b_w (c X) + (c X)ᵀ b_wᵀ +
-        // b_w d dᵀ b_wᵀ, so c_w Y c_wᵀ = tr(W_o R) = 2 c X g + d dᵀ h.
-        let wk = wk();
-        let x = self.cross.solve(&((&self.p * c.transpose() + &self.b * d.transpose()) * wk.b.transpose())).expect("stable car and filter");
-        let (cross, feed) = ((c * &x * &wk.g)[(0, 0)], (d * d.transpose())[(0, 0)] * wk.h);
-        let size = 2.0 * (c.abs() * x.abs() * wk.g.abs())[(0, 0)] + feed.abs();
-        let variance = 2.0 * cross + feed;
-        let states = self.p.nrows() + wk.a.nrows();
-        (variance, (states * states) as f64 * f64::EPSILON * self.conditioning * size / variance)
-    }
 }
 
 /// The RMS of an output, or why it has none.
@@ -265,13 +162,27 @@ impl Ride {
                 drifts(&state_space, &road_inputs, &groups, rigid)
             }
         };
-        // White road velocity makes the car a finite system driven by white noise where no two
-        // clusters are correlated (each then has its own noise): one cluster, or clusters on
-        // independent tracks, one each.
-        let uncorrelated = clusters.len() == 1
-            || (tracks == Tracks::Independent && clusters.iter().enumerate().all(|(i, a)| clusters[..i].iter().all(|b| b.1 != a.1)));
-        let covariance =
-            if band == (None, None) && rigid == 0 && uncorrelated { Covariance::new(&state_space, &road_inputs, &clusters) } else { None };
+        // White road velocity makes the car a finite system driven by white noise where any two
+        // clusters see one profile or uncorrelated ones: then each source of profile (a track,
+        // or both where they are identical) is one noise, and its clusters its delayed copies.
+        let sources: Option<Vec<Vec<usize>>> = match tracks {
+            Tracks::Identical => Some(vec![(0..clusters.len()).collect()]),
+            _ if clusters.iter().all(|c| c.1 == clusters[0].1) => Some(vec![(0..clusters.len()).collect()]),
+            Tracks::Independent => {
+                let mut keys: Vec<usize> = clusters.iter().map(|c| c.1).collect();
+                keys.sort_unstable();
+                keys.dedup();
+                Some(keys.iter().map(|&t| (0..clusters.len()).filter(|&k| clusters[k].1 == t).collect()).collect())
+            }
+            Tracks::Isotropic { .. } => None,
+        };
+        let covariance = match sources {
+            Some(sources) if band == (None, None) && rigid == 0 => {
+                let delayed: Vec<(f64, Vec<usize>)> = clusters.iter().map(|(delay, _, roads)| (*delay, roads.clone())).collect();
+                Covariance::new(&state_space, &road_inputs, &delayed, sources)
+            }
+            _ => None,
+        };
         let band_omega = (min_frequency.map(|f| 2.0 * PI * f), max_omega);
         let breakpoints = if covariance.is_some() { Vec::new() } else { breakpoints(&state_space, &modes.omega, band_omega) };
         let intensity = velocity_intensity(gd, speed);
@@ -304,7 +215,9 @@ impl Ride {
     /// How the mean squares are computed.
     pub fn method(&self) -> &'static str {
         match self.covariance {
-            Some(_) => "exact stationary covariance (Lyapunov equation, balanced and refined), Wk's states appended",
+            Some(_) => {
+                "exact stationary covariance (Lyapunov equations, balanced and refined; wheelbase delays by the exponential of A), Wk's states appended"
+            }
             None => "adaptive Gauss-Kronrod 7/15 over frequency, panels between the natural frequencies, mapped tail to infinity",
         }
     }
@@ -413,8 +326,12 @@ impl Ride {
             match &self.covariance {
                 Some(covariance) => {
                     let c = self.state_space.c.rows(output, 1).clone_owned();
-                    let (variance, relative) = covariance.variance(&c, output, weighted);
-                    out[i] = Rms::Finite { rms: (self.intensity * variance).sqrt(), relative_error: 0.5 * relative };
+                    match covariance.variance(&c, output, weighted) {
+                        Some((variance, relative)) => {
+                            out[i] = Rms::Finite { rms: (self.intensity * variance).sqrt(), relative_error: 0.5 * relative };
+                        }
+                        None => asked.push(i),
+                    }
                 }
                 None => asked.push(i),
             }
