@@ -226,11 +226,14 @@ pub fn closed_loop(model: &Model, law: Law) -> Result<Model> {
         let output = output.ok_or_else(|| {
             Error::Invalid(format!("{}: the suspension {}suspension has no {measured} to feed back", model.name, corner.prefix))
         })?;
-        let geometry: Geometry = match model.outputs[model.output(output).expect("measured")].quantity {
-            Quantity::Velocity(i) => vec![(i, Expr::Number(sign))],
-            // A body point's velocity (the skyhook's): its geometry, over the parameters.
-            Quantity::Point(k, 1) if sign > 0.0 => model.points[k].geometry.clone(),
-            other => unreachable!("{output} is a velocity, not {other:?}"),
+        let quantity = model.output(output).map(|o| model.outputs[o].quantity);
+        let geometry: Geometry = match quantity {
+            Some(Quantity::Velocity(i)) => vec![(i, Expr::Number(sign))],
+            // A point's velocity (a body point for the skyhook, a beam axle's wheel point for
+            // the groundhook): its geometry, over the parameters, with the law's sign.
+            Some(Quantity::Point(k, 1)) if sign > 0.0 => model.points[k].geometry.clone(),
+            Some(Quantity::Point(k, 1)) => model.points[k].geometry.iter().map(|(i, e)| (*i, Expr::Negate(Box::new(e.clone())))).collect(),
+            _ => return Err(Error::Invalid(format!("{}: {output} is not a velocity, so the {name} law cannot feed it back", model.name))),
         };
         closed.feedback.push(Feedback { element: corner.element, gain, geometry });
     }
@@ -276,4 +279,57 @@ mod tests {
         assert!(Gains { damper_min: 5000.0, ..GAINS }.check().unwrap_err().to_string().contains("exceeds damper.max"));
         assert!(Gains { skyhook: -1.0, ..GAINS }.check().unwrap_err().to_string().contains("skyhook.damping = -1"));
     }
+
+    /// A wheel that is a point of an axle (a beam axle's) is fed back as the same velocity as
+    /// a wheel that is a coordinate: the groundhook's closed loops are one system.
+    #[test]
+    fn the_groundhook_feeds_back_a_wheel_point_as_a_wheel_coordinate() {
+        let text = BEAM_CORNER;
+        let as_point =
+            closed_loop(&crate::models::parse("BeamCorner.toml", text).expect("a valid model"), Law::Groundhook).expect("a closed loop");
+        let plain = text.replace("body = \"axle\"", "body = \"wheel\"").replace("axle.", "wheel.");
+        let plain =
+            plain[..plain.find("[[points]]").expect("a point")].to_owned() + &plain[plain.find("[[elements]]").expect("elements")..];
+        let as_coordinate =
+            closed_loop(&crate::models::parse("plain.toml", &plain).expect("a valid model"), Law::Groundhook).expect("a closed loop");
+        let a = |m: &Model| crate::assembly::StateSpace::new(m, &m.defaults()).a;
+        assert_eq!(a(&as_point), a(&as_coordinate));
+    }
+
+    const BEAM_CORNER: &str = r#"name = "BeamCorner"
+description = "A quarter car whose wheel is a point of its axle"
+
+[[coordinates]]
+body = "body"
+motion = "bounce"
+inertia = { name = "body.mass", default = 250 }
+
+[[coordinates]]
+body = "axle"
+motion = "bounce"
+inertia = { name = "axle.mass", default = 40 }
+
+[[roads]]
+name = "road"
+label = "wheel"
+
+[[points]]
+name = "wheel"
+label = "the wheel on the axle"
+geometry = { "axle.z" = 1 }
+
+[[elements]]
+name = "suspension"
+kind = "suspension"
+geometry = { "body.z" = 1, "axle.z" = -1 }
+stiffness = 25000
+damping = 1500
+
+[[elements]]
+name = "tire"
+kind = "tire"
+geometry = { "axle.z" = 1 }
+road = "road"
+stiffness = 150000
+"#;
 }
