@@ -77,9 +77,16 @@ impl Mechanics {
         let mut stiffness_factor = DMatrix::zeros(model.elements.len(), n);
         for (row, (e, v)) in model.elements.iter().zip(values).enumerate() {
             stiffness_factor.row_mut(row).copy_from(&(v.geometry.transpose() * v.stiffness.sqrt()));
-            let ggt = &v.geometry * v.geometry.transpose();
-            stiffness += &ggt * v.stiffness;
-            damping += &ggt * v.damping;
+            // Over the geometry's nonzero entries only: an element spans a few of a large
+            // model's coordinates, and the zeros' products would add nothing (bit for bit, the
+            // same sums as the dense outer product).
+            let spanned: Vec<(usize, f64)> = v.geometry.iter().copied().enumerate().filter(|(_, g)| *g != 0.0).collect();
+            for &(i, gi) in &spanned {
+                for &(j, gj) in &spanned {
+                    stiffness[(i, j)] += gi * gj * v.stiffness;
+                    damping[(i, j)] += gi * gj * v.damping;
+                }
+            }
             if let Some(r) = e.road {
                 road_stiffness.column_mut(r).axpy(v.stiffness, &v.geometry, 1.0);
                 road_damping.column_mut(r).axpy(v.damping, &v.geometry, 1.0);

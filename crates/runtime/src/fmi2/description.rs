@@ -149,7 +149,7 @@ fn write_structure(w: &mut XmlWriter, definition: &Definition) -> std::io::Resul
         w.create_element("InitialUnknowns").write_inner_content(|w| {
             for (variable, deps) in initial_dependencies(definition) {
                 let index = (variable + 1).to_string();
-                let list = indices(deps);
+                let list = indices(deps.iter().copied());
                 w.create_element("Unknown").with_attributes([("index", index.as_str()), ("dependencies", list.as_str())]).write_empty()?;
             }
             Ok(())

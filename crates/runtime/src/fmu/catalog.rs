@@ -1,7 +1,7 @@
 //! The units this binary can serve, and how an FMU's resource file picks one.
 
 use std::path::PathBuf;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use super::car::{self, Car};
 use super::controller::{self, Controller};
@@ -18,6 +18,9 @@ pub struct Definition {
     kind: Kind,
     /// The FMU's unpacked resources folder, where a unit finds the files it is given.
     resources: Option<PathBuf>,
+    /// The initial unknowns' dependencies, found once for both editions' descriptions (see
+    /// [`super::structure::initial_dependencies`]).
+    pub(crate) initial: Arc<OnceLock<Vec<(usize, Vec<usize>)>>>,
 }
 
 #[derive(Clone)]
@@ -56,15 +59,20 @@ impl Definition {
     fn car(model: Model, text: &str) -> Definition {
         let model = Arc::new(model);
         let table = Arc::new(car::table(&model, text.to_string()));
-        Definition { table, kind: Kind::Car(model), resources: None }
+        Definition { table, kind: Kind::Car(model), resources: None, initial: Arc::default() }
     }
 
     fn road(text: &str) -> Definition {
-        Definition { table: Arc::new(road::table(text.to_string())), kind: Kind::Road, resources: None }
+        Definition { table: Arc::new(road::table(text.to_string())), kind: Kind::Road, resources: None, initial: Arc::default() }
     }
 
     fn controller(text: &str) -> Definition {
-        Definition { table: Arc::new(controller::table(text.to_string())), kind: Kind::Controller, resources: None }
+        Definition {
+            table: Arc::new(controller::table(text.to_string())),
+            kind: Kind::Controller,
+            resources: None,
+            initial: Arc::default(),
+        }
     }
 
     /// The same definition, for an FMU unpacked with its resources in `folder`.

@@ -226,7 +226,12 @@ pub fn is_initial_unknown(role: Role) -> bool {
 /// and inputs, as variable indices. A String parameter (a file name) has no generic value to
 /// try; it is listed for every initial unknown that depends on another parameter — a superset,
 /// which is what the standard asks of a dependency list.
-pub fn initial_dependencies(definition: &Definition) -> Vec<(usize, Vec<usize>)> {
+pub fn initial_dependencies(definition: &Definition) -> &[(usize, Vec<usize>)] {
+    definition.initial.get_or_init(|| probe_initial_dependencies(definition))
+}
+
+/// [`initial_dependencies`], by trying each known's change on fresh instances.
+fn probe_initial_dependencies(definition: &Definition) -> Vec<(usize, Vec<usize>)> {
     let table = &definition.table;
     let is_known = |v: usize| matches!(table.variables[v].causality, Causality::Parameter | Causality::Input);
     let reals: Vec<usize> = (0..table.variables.len()).filter(|&v| table.slots[v].ty == Type::Real && is_known(v)).collect();
