@@ -180,3 +180,50 @@ def test_frf_of_a_nonlinear_model_is_its_linearization_and_says_so():
     np.testing.assert_allclose(nonlinear["real"], linear["real"], rtol=1e-12, atol=0)
     text = cli.run("frf", "--model", files[0]).stdout
     assert text.startswith("the response below linearized about the static equilibrium")
+
+
+CHAIN = """name = "Chain"
+description = "Two masses on a spring and a tire, none of them named body"
+
+[[coordinates]]
+body = "{top}"
+motion = "bounce"
+inertia = {{ name = "{top}.mass", default = 300 }}
+
+[[coordinates]]
+body = "axle"
+motion = "bounce"
+inertia = {{ name = "axle.mass", default = 40 }}
+
+[[roads]]
+name = "road"
+label = "ground"
+
+[[elements]]
+name = "spring"
+kind = "suspension"
+geometry = {{ "{top}.z" = 1, "axle.z" = -1 }}
+stiffness = 20000
+damping = 1500
+
+[[elements]]
+name = "tire"
+kind = "tire"
+geometry = {{ "axle.z" = 1 }}
+road = "road"
+stiffness = 150000
+"""
+
+
+def test_ride_on_a_model_without_a_body_has_no_driver_and_the_same_numbers(tmp_path):
+    """A model whose masses have names of their own has no body.z to seat a driver on: ride
+    runs without driver.a, and every other metric is the one the same model gives with its
+    top mass named body."""
+    metrics = {}
+    for top in ["frame", "body"]:
+        path = tmp_path / f"{top}.toml"
+        path.write_text(CHAIN.format(top=top))
+        metrics[top] = cli.json_of("ride", "--model", path, "--road-class", "C", "--speed", "20", "--white")["metrics"]
+    assert "driver.a" not in metrics["frame"] and "driver.a" in metrics["body"]
+    for name, values in metrics["frame"].items():
+        assert values == metrics["body"][name.replace("frame.", "body.")], name

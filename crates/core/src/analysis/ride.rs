@@ -468,10 +468,12 @@ pub const DRIVER: &str = "driver";
 
 /// The model with the driver's position on the body as a point: `x` ahead of and `y` left of
 /// the centre of gravity, moving by `z − x θ + y φ` for the rotations the body has; its
-/// acceleration is `driver.a`, the seat input that ISO 2631-1's comfort value weighs.
+/// acceleration is `driver.a`, the seat input that ISO 2631-1's comfort value weighs. A model
+/// with no `body.z` (a truck's frame of its own names, a chain) has no driver: it is returned
+/// as it is, and its ride has no `driver.a`.
 pub fn with_driver(model: &Model, x: f64, y: f64) -> Result<Model> {
     let body = |motion| model.coordinates.iter().position(|c| c.body == "body" && c.motion == motion);
-    let bounce = body(Motion::Bounce).ok_or_else(|| Error::Invalid(format!("{} has no body.z to put a driver on", model.name)))?;
+    let Some(bounce) = body(Motion::Bounce) else { return Ok(model.clone()) };
     let mut geometry = vec![(bounce, Expr::Number(1.0))];
     geometry.extend(body(Motion::Pitch).map(|i| (i, Expr::Number(-x))));
     geometry.extend(body(Motion::Roll).map(|i| (i, Expr::Number(y))));

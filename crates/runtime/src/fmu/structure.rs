@@ -216,6 +216,9 @@ pub fn value_dependencies(definition: &Definition, rows: Rows) -> Vec<(Vec<usize
     dependencies
 }
 
+/// Per unknown (a variable index), the knowns it depends on.
+pub type Dependencies = Vec<(usize, Vec<usize>)>;
+
 /// Whether a variable is an initial unknown: an output, a calculated parameter or a state
 /// derivative.
 pub fn is_initial_unknown(role: Role) -> bool {
@@ -226,12 +229,12 @@ pub fn is_initial_unknown(role: Role) -> bool {
 /// and inputs, as variable indices. A String parameter (a file name) has no generic value to
 /// try; it is listed for every initial unknown that depends on another parameter — a superset,
 /// which is what the standard asks of a dependency list.
-pub fn initial_dependencies(definition: &Definition) -> &[(usize, Vec<usize>)] {
+pub fn initial_dependencies(definition: &Definition) -> &Dependencies {
     definition.initial.get_or_init(|| probe_initial_dependencies(definition))
 }
 
 /// [`initial_dependencies`], by trying each known's change on fresh instances.
-fn probe_initial_dependencies(definition: &Definition) -> Vec<(usize, Vec<usize>)> {
+fn probe_initial_dependencies(definition: &Definition) -> Dependencies {
     let table = &definition.table;
     let is_known = |v: usize| matches!(table.variables[v].causality, Causality::Parameter | Causality::Input);
     let reals: Vec<usize> = (0..table.variables.len()).filter(|&v| table.slots[v].ty == Type::Real && is_known(v)).collect();
