@@ -242,15 +242,17 @@ fn probe_initial_dependencies(definition: &Definition) -> Dependencies {
     let probe = definition.instantiate();
     let at = |g: &[f64]| -> Vec<f64> { reals.iter().zip(g).map(|(&v, &g)| probe.generic(table.slots[v].role, g)).collect() };
     let unknowns: Vec<usize> = (0..table.variables.len()).filter(|&v| is_initial_unknown(table.slots[v].role)).collect();
-    let values = |integers: &[(Role, i32)], values: &[f64]| -> Vec<f64> {
+    let instance = |integers: &[(Role, i32)], values: &[f64]| {
         let mut unit = definition.instantiate();
         if !integers.is_empty() {
             unit.set_integers(integers).expect("admissible Integer values");
         }
         let changes: Vec<(Role, f64)> = reals.iter().zip(values).map(|(&v, &x)| (table.slots[v].role, x)).collect();
         unit.set_reals(&changes).expect("generic values are physical");
-        unknowns.iter().map(|&v| unit.real(table.slots[v].role)).collect()
+        unit
     };
+    let read = |unit: &mut AnyUnit| -> Vec<f64> { unknowns.iter().map(|&v| unit.real(table.slots[v].role)).collect() };
+    let values = |integers: &[(Role, i32)], values: &[f64]| read(&mut instance(integers, values));
     let mut dependencies: Vec<(usize, Vec<usize>)> = unknowns.iter().map(|&v| (v, Vec::new())).collect();
     let add = |deps: &mut Vec<usize>, known: usize| {
         if !deps.contains(&known) {
@@ -272,10 +274,22 @@ fn probe_initial_dependencies(definition: &Definition) -> Dependencies {
                 }
             }
         }
+        // An input or a start value changes no matrix: each is tried on one instance, set and
+        // set back, where a parameter needs an instance of its own.
+        let mut unit = instance(&integers, &base);
         for (k, &known) in reals.iter().enumerate() {
             let mut perturbed = numbers.clone();
             perturbed[k] *= 1.25;
-            for (deps, (a, b)) in dependencies.iter_mut().zip(here.iter().zip(values(&integers, &at(&perturbed)))) {
+            let role = table.slots[known].role;
+            let changed = if matches!(role, Role::Parameter(_)) {
+                values(&integers, &at(&perturbed))
+            } else {
+                unit.set_reals(&[(role, probe.generic(role, perturbed[k]))]).expect("generic values are physical");
+                let changed = read(&mut unit);
+                unit.set_reals(&[(role, base[k])]).expect("generic values are physical");
+                changed
+            };
+            for (deps, (a, b)) in dependencies.iter_mut().zip(here.iter().zip(changed)) {
                 if a.to_bits() != b.to_bits() {
                     add(&mut deps.1, known);
                 }
