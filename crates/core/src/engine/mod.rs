@@ -139,11 +139,17 @@ fn kernel(rows: usize, columns: usize) -> (Kernel, bool) {
 impl Panels {
     pub fn new(m: nalgebra::DMatrixView<f64>) -> Panels {
         let (rows, columns) = m.shape();
-        let data = (0..panels_for(rows))
-            .flat_map(|p| {
-                (0..columns).map(move |j| std::array::from_fn(|r| if LANES * p + r < rows { m[(LANES * p + r, j)] } else { 0.0 }))
-            })
-            .collect();
+        // Panel by panel, each column's LANES rows in one piece (a large model's outputs are
+        // hundreds of rows over hundreds of columns, packed at every change of parameters).
+        let mut data = Vec::with_capacity(panels_for(rows) * columns);
+        for p in 0..panels_for(rows) {
+            let (first, count) = (LANES * p, LANES.min(rows - LANES * p));
+            for j in 0..columns {
+                let mut lanes = [0.0; LANES];
+                lanes[..count].iter_mut().zip(m.column(j).rows(first, count).iter()).for_each(|(l, v)| *l = *v);
+                data.push(lanes);
+            }
+        }
         let (kernel, _fixed) = kernel(rows, columns);
         Panels {
             rows,
