@@ -80,6 +80,9 @@ impl SimulateArgs {
             csv: self.out,
         };
         let run = master::run(&chosen.model, &options)?;
+        for warning in &run.warnings {
+            eprintln!("warning: {warning}");
+        }
         if let Some(path) = &self.plot {
             let title = format!("{} on {} at {:.1} km/h", chosen.model.name, options.road, options.speed * 3.6);
             write_atomically(path, |partial| Ok(plot::time_histories(partial, &title, &plot::traces(&run.traces))?))?;
@@ -101,6 +104,7 @@ fn print_json(model: &Model, options: &master::Options, run: &master::Run) {
         "speed": options.speed,
         "step": run.step,
         "steps": run.steps,
+        "warnings": run.warnings,
         "duration": run.steps as f64 * run.step,
         "settle": options.settle,
         "controller": options.controller.map(|l| l.short_name()),

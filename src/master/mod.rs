@@ -112,6 +112,8 @@ struct Plan {
     parameters: Vec<f64>,
     h: f64,
     steps: usize,
+    /// What the run does but doubts (a road file that looks like millimetres).
+    warnings: Vec<String>,
 }
 
 impl Plan {
@@ -148,8 +150,39 @@ impl Plan {
             None if random && options.speed > 0.0 => spacing.unwrap_or(0.01) / options.speed,
             None => 0.001,
         };
-        let steps = (args::positive("--duration", options.duration)? / h).round().max(1.0) as usize;
-        Ok(Plan { settings, parameters, h, steps })
+        let duration = args::positive("--duration", options.duration)?;
+        if h > duration {
+            return Err(Error::Invalid(format!(
+                "--step {h} s is longer than --duration {duration} s: give a step of at most the run's length"
+            )));
+        }
+        if options.settle.is_nan() || options.settle < 0.0 {
+            return Err(Error::Invalid(format!("--settle {} s: give the seconds to leave out of the summary, 0 or more", options.settle)));
+        }
+        if options.settle >= duration {
+            return Err(Error::Invalid(format!(
+                "--settle {} s leaves nothing of the {duration} s run to summarize: give a --settle less than --duration",
+                options.settle
+            )));
+        }
+        let steps = (duration / h).round().max(1.0) as usize;
+        let real = |name: &str| {
+            settings.iter().rev().find_map(|(target, n, v)| match (target, v) {
+                (Target::Road, Setting::Real(x)) if n == name => Some(*x),
+                _ => None,
+            })
+        };
+        let file = settings.iter().rev().find_map(|(target, n, v)| match (target, v) {
+            (Target::Road, Setting::Text(path)) if n == "file" => Some(path.clone()),
+            _ => None,
+        });
+        let warnings = match file {
+            Some(path) if !random => {
+                settings::measured_road(&path, real("start.distance").unwrap_or(0.0), options.speed, steps as f64 * h)?
+            }
+            _ => None,
+        };
+        Ok(Plan { settings, parameters, h, steps, warnings: warnings.into_iter().collect() })
     }
 }
 
@@ -435,6 +468,8 @@ pub struct Run {
     pub step: f64,
     pub steps: usize,
     pub stopped: bool,
+    /// What the run did but doubts, for the user to read.
+    pub warnings: Vec<String>,
     pub summary: Summary,
     pub traces: Traces,
 }
@@ -489,7 +524,7 @@ pub fn run(model: &Arc<Model>, options: &Options) -> Result<Run> {
     }
     progress.finish_and_clear();
     let (summary, traces) = recorder.finish()?;
-    let (step, done) = (master.step_size(), master.steps_done());
+    let (step, done, warnings) = (master.step_size(), master.steps_done(), master.plan.warnings.clone());
     master.terminate()?;
-    Ok(Run { step, steps: done, stopped: done < steps, summary, traces })
+    Ok(Run { step, steps: done, stopped: done < steps, warnings, summary, traces })
 }

@@ -3,6 +3,7 @@
 
 use ridefmu_core::analysis::ride;
 use ridefmu_core::error::{Error, Result};
+use ridefmu_core::road::Grid;
 
 use crate::loader::{Fmu, Instance};
 
@@ -77,4 +78,39 @@ pub fn parse_set(road: &Fmu, car: &Fmu, controller: Option<&Fmu>, set: &str) -> 
         _ => Setting::Real(text.trim().parse().map_err(|_| bad())?),
     };
     Ok((target, name.to_string(), value))
+}
+
+/// The checks a run's length makes of a measured road (`path`): the front wheels, `start` m
+/// along it at the start, must not run past its end in `duration` s at `speed` (beyond it the
+/// profile is level, and the summary would average a flat road in); and a warning where its
+/// elevations look like millimetres: an RMS slope between samples beyond ISO 8608's class H
+/// over its band (`√(4π² Gd(n0) n0² (n_max − n_min))`, 0.54), which no road has and a profile
+/// in mm read as m (1000 times steeper) always does.
+pub fn measured_road(path: &str, start: f64, speed: f64, duration: f64) -> Result<Option<String>> {
+    let measured = ridefmu_core::road::measured::Measured::read(std::path::Path::new(path))?;
+    let distances: Vec<f64> = match &measured.distances {
+        Grid::Uniform { start, spacing } => (0..measured.sections[0].len()).map(|k| start + *spacing * k as f64).collect(),
+        Grid::Listed(d) => d.clone(),
+    };
+    let (first, last) = (distances[0], distances[distances.len() - 1]);
+    let reach = start + speed * duration;
+    // Past the end by more than the rounding of the steps' sum.
+    if reach - last > 1e-9 * last.abs().max(1.0) {
+        let longest = format!("{:.6}", (last - start) / speed);
+        let longest = longest.trim_end_matches('0').trim_end_matches('.');
+        return Err(Error::Invalid(format!(
+            "--road file:{path}: the profile ends at {last} m, but the front wheels reach {reach} m in {duration} s at {speed} m/s from {start} m: \
+             give --duration {longest:.6} or less, or a longer profile (it spans {first} m to {last} m)"
+        )));
+    }
+    let (class_h, (n_min, n_max)) = (ride::ROAD_CLASSES[7].1, ride::ISO_8608_BAND);
+    let limit = (4.0 * std::f64::consts::PI.powi(2) * class_h * ride::N0 * ride::N0 * (n_max - n_min)).sqrt();
+    let slopes = measured.sections.iter().flat_map(|z| z.windows(2).zip(distances.windows(2)).map(|(z, d)| (z[1] - z[0]) / (d[1] - d[0])));
+    let (sum, count) = slopes.fold((0.0, 0usize), |(s, n), g| (s + g * g, n + 1));
+    let rms = (sum / count.max(1) as f64).sqrt();
+    Ok((rms > limit).then(|| {
+        format!(
+            "--road file:{path}: the elevations' RMS slope is {rms:.3}, steeper than ISO 8608's class H ({limit:.2} over its band): are they in mm? A road file's elevations are read as m"
+        )
+    }))
 }

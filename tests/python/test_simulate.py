@@ -217,3 +217,48 @@ def test_ctrl_c_stops_cleanly_and_keeps_what_was_written(tmp_path):
     assert (np.diff(times) > 0).all()
     steps = int(stdout.split(" in ")[1].split(" steps")[0])
     assert len(rows) - 1 == steps + 1
+
+
+def _road_file(path, scale):
+    """A 200 m two-track profile sampled every 0.1 m, its roughness of a class C-D road, its
+    elevations multiplied by `scale` (1000: the same road written in mm)."""
+    rng = np.random.default_rng(1)
+    x = np.arange(0.0, 200.0, 0.1)
+    z = np.cumsum(rng.normal(0.0, 0.002, len(x)))
+    z -= np.linspace(z[0], z[-1], len(x))
+    path.write_text("distance,left,right\n" + "\n".join(f"{a:.2f},{scale * b:.12e},{scale * b:.12e}" for a, b in zip(x, z)))
+    return path
+
+
+def test_simulate_refuses_runs_it_would_summarize_wrongly(tmp_path):
+    """Each case once printed plausible numbers: a road file shorter than the run (level
+    beyond its end), a settle that leaves no time, a step longer than the run; each is now a
+    refusal that says what to change."""
+    road = f"file:{_road_file(tmp_path / 'road.csv', 1.0)}"
+    cases = [
+        (["--road", road, "--speed", "10", "--duration", 20], "the profile ends at 199.9 m, but the front wheels reach 200 m"),
+        (["--road", road, "--speed", "10", "--duration", 20], "give --duration 19.99 or less"),
+        (["--duration", 2, "--settle", 2], "--settle 2 s leaves nothing of the 2 s run"),
+        (["--duration", 2, "--settle=-1"], "0 or more"),
+        (["--duration", 0.5, "--step", 1], "--step 1 s is longer than --duration 0.5 s"),
+    ]
+    for args, message in cases:
+        done = cli.run("simulate", "QuarterCar2DOF", *args)
+        assert done.returncode != 0 and message in done.stderr, (args, done.stderr)
+    assert cli.run("simulate", "QuarterCar2DOF", "--road", road, "--speed", "10", "--duration", 19.99).returncode == 0
+
+
+def test_simulate_warns_of_a_road_file_in_millimetres(tmp_path):
+    """The same profile in m and in mm: only the second is steeper than any road ISO 8608
+    classes, and simulate says so (in the JSON too) while running it as given."""
+    runs = {}
+    for scale in [1.0, 1000.0]:
+        road = f"file:{_road_file(tmp_path / f'road{scale:g}.csv', scale)}"
+        done = cli.run("simulate", "QuarterCar2DOF", "--road", road, "--speed", "10", "--duration", 5, "--json")
+        assert done.returncode == 0, done.stderr
+        runs[scale] = (done.stderr, json.loads(done.stdout))
+    assert "are they in mm" not in runs[1.0][0] and runs[1.0][1]["warnings"] == []
+    assert "are they in mm" in runs[1000.0][0] and "are they in mm" in runs[1000.0][1]["warnings"][0]
+    # Linear: the same run, 1000 times larger.
+    ratio = runs[1000.0][1]["summary"]["body.a"]["rms"] / runs[1.0][1]["summary"]["body.a"]["rms"]
+    assert ratio == pytest.approx(1000.0, rel=1e-9)
