@@ -109,19 +109,16 @@ pub fn parameters(model: &Arc<Model>, assignments: &[(String, f64)], starts_allo
     Ok(sim.parameters().to_vec())
 }
 
-/// A speed in m/s from `13.9`, `13.9m/s` or `50km/h`.
+/// A speed in m/s from `13.9`, `13.9m/s`, `50km/h` or `31mph` (0.44704 m/s each, exactly).
 pub fn speed(text: &str) -> Result<f64> {
     let t = text.trim().replace(' ', "");
-    let (number, factor) = if let Some(n) = t.strip_suffix("km/h") {
-        (n, 1.0 / 3.6)
-    } else if let Some(n) = t.strip_suffix("m/s") {
-        (n, 1.0)
-    } else {
-        (t.as_str(), 1.0)
-    };
+    let units = [("km/h", 1.0 / 3.6), ("m/s", 1.0), ("mph", 0.44704)];
+    let (number, factor) = units.iter().find_map(|(unit, f)| t.strip_suffix(unit).map(|n| (n, *f))).unwrap_or((t.as_str(), 1.0));
+    let what = "a speed is a positive number in m/s, or with its unit: 13.9, 13.9m/s, 50km/h or 31mph";
     match number.parse::<f64>() {
         Ok(v) if v.is_finite() && v > 0.0 => Ok(v * factor),
-        _ => Err(Error::Invalid(format!("--speed {text:?}: expected a positive speed such as 13.9 (m/s), 13.9m/s or 50km/h"))),
+        Ok(v) if v <= 0.0 => Err(Error::Invalid(format!("--speed {text}: the car drives forward along the road, so {what}"))),
+        _ => Err(Error::Invalid(format!("--speed {text:?}: {what}"))),
     }
 }
 

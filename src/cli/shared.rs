@@ -31,8 +31,9 @@ impl ModelArgs {
 /// (on the command's own `Args` it would come before the flattened group's arguments exist).
 #[derive(Args)]
 pub struct SpeedArg {
-    /// Vehicle speed: 13.9 (m/s), 13.9m/s or 50km/h.
-    #[arg(long)]
+    /// Vehicle speed: 13.9 (m/s), 13.9m/s, 50km/h or 31mph.
+    // A leading hyphen reaches the parser, which says why a speed is positive.
+    #[arg(long, allow_hyphen_values = true)]
     pub speed: String,
 }
 

@@ -74,6 +74,12 @@ impl SweepArgs {
         let road = self.road.road()?;
         let (x, y) = args::point("--seat", &self.seat)?;
         let model = with_driver(&chosen.model, x, y)?;
+        for (flag, n) in [("--grid", self.grid), ("--random", self.random), ("--lhs", self.lhs)] {
+            if n == Some(0) {
+                let what = if flag == "--grid" { "values of each varied parameter (2 or more span its range)" } else { "designs" };
+                return Err(Error::Invalid(format!("{flag} 0 gives no design: give 1 or more {what}")));
+            }
+        }
         let sampling = match (self.grid, self.random, self.lhs) {
             (Some(n), None, None) => Some(Sampling::Grid(n)),
             (None, Some(n), None) => Some(Sampling::Random(n)),

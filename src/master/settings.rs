@@ -71,7 +71,8 @@ pub fn parse_set(road: &Fmu, car: &Fmu, controller: Option<&Fmu>, set: &str) -> 
             )));
         }
     };
-    let bad = || Error::Invalid(format!("--set {set}: {text:?} is not a {} value", variable.ty));
+    let (article, kind) = if variable.ty == "Integer" { ("an", "a whole number") } else { ("a", "a number") };
+    let bad = || Error::Invalid(format!("--set {set}: {name} is {article} {} variable: give {kind}, not {text:?}", variable.ty));
     let value = match variable.ty.as_str() {
         "Integer" => Setting::Integer(text.trim().parse().map_err(|_| bad())?),
         "String" => Setting::Text(text.to_string()),

@@ -227,3 +227,16 @@ def test_ride_on_a_model_without_a_body_has_no_driver_and_the_same_numbers(tmp_p
     assert "driver.a" not in metrics["frame"] and "driver.a" in metrics["body"]
     for name, values in metrics["frame"].items():
         assert values == metrics["body"][name.replace("frame.", "body.")], name
+
+
+def test_a_speed_is_positive_and_may_carry_its_unit():
+    """--speed -10 once met clap's "unexpected argument"; it and a word now say what a speed
+    is, and mph is a unit like km/h (0.44704 m/s exactly)."""
+    for text, message in [("-10", "the car drives forward along the road"), ("0", "the car drives forward"),
+                          ("fast", "a speed is a positive number in m/s, or with its unit")]:
+        done = cli.run("ride", "QuarterCar2DOF", "--road-class", "C", "--speed", text)
+        assert done.returncode != 0 and message in done.stderr, (text, done.stderr)
+    mph = cli.json_of("ride", "QuarterCar2DOF", "--road-class", "C", "--speed", "50mph")
+    assert mph["speed"] == pytest.approx(22.352, rel=1e-15)
+    metres = cli.json_of("ride", "QuarterCar2DOF", "--road-class", "C", "--speed", repr(mph["speed"]))
+    assert mph["metrics"] == metres["metrics"]

@@ -262,3 +262,11 @@ def test_simulate_warns_of_a_road_file_in_millimetres(tmp_path):
     # Linear: the same run, 1000 times larger.
     ratio = runs[1000.0][1]["summary"]["body.a"]["rms"] / runs[1.0][1]["summary"]["body.a"]["rms"]
     assert ratio == pytest.approx(1000.0, rel=1e-9)
+
+
+def test_a_setting_of_the_wrong_type_names_what_to_give():
+    """--set seed=2.5 on the road's Integer seed, and a word for a Real parameter."""
+    for setting, message in [("seed=2.5", 'seed is an Integer variable: give a whole number, not "2.5"'),
+                             ("body.mass=heavy", 'body.mass is a Real variable: give a number, not "heavy"')]:
+        done = cli.run("simulate", "QuarterCar2DOF", "--duration", 0.1, "--set", setting)
+        assert done.returncode != 0 and message in done.stderr, (setting, done.stderr)

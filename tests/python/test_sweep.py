@@ -116,3 +116,11 @@ def test_the_pareto_front_is_the_set_no_design_dominates(tmp_path):
     assert [r["pareto"] == "1" for r in table] == [not d for d in dominated]
     assert 0 < sum(not d for d in dominated) < len(table)
     assert plot.read_text().lstrip().startswith("<svg")
+
+
+def test_a_sweep_of_no_design_is_refused():
+    """--grid 0 (and --random 0, --lhs 0) once ran a sweep of nothing."""
+    for flag, message in [("--grid", "--grid 0 gives no design: give 1 or more values"), ("--random", "--random 0 gives no design"),
+                          ("--lhs", "--lhs 0 gives no design")]:
+        done = cli.run("sweep", "QuarterCar2DOF", "--road-class", "C", "--speed", 20, "--vary", "suspension.damping=1000..2000", flag, 0)
+        assert done.returncode != 0 and message in done.stderr, (flag, done.stderr)
