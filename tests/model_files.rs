@@ -85,7 +85,22 @@ fn every_mistake_is_refused_where_it_is_with_what_to_change() {
         (edit("kind = \"tire\"", "kind = \"wheel\""), ("\"wheel\"\ngeometry", 0), "use suspension, tire, anti-roll, spring or bumpstop"),
         (edit("name = \"road\"", "name = \"start.road\""), ("\"start.road\"", 0), "the FMU's own"),
         (edit("name = \"QuarterCar2DOF\"", "name = \"2DOF car\""), ("\"2DOF car\"", 0), "must be an identifier"),
-        (edit("\"wheel.z\" = -1 }", "\"wheel.z\" = \"1 / (body.mass - body.mass)\" }"), ("name = \"QuarterCar2DOF\"", 7), "not finite"),
+        (
+            edit("\"wheel.z\" = -1 }", "\"wheel.z\" = \"1 / (body.mass - body.mass)\" }"),
+            ("\"1 / (body.mass", 0),
+            "suspension's coefficient of wheel.z is inf at the default parameters: a division by zero?",
+        ),
+        (edit("\"wheel.z\" = -1 }", "\"wheel.z\" = \"-2^2\" }"), ("^2", 0), "'^' is not an operator of the expressions"),
+        (
+            edit("geometry = { \"wheel.z\" = 1 }", "geometry = { \"wheel.z\" = 0 }"),
+            ("{ \"wheel.z\" = 0 }", 0),
+            "every coefficient of tire's geometry is 0, so it acts on nothing",
+        ),
+        (
+            edit("body = \"wheel\"", "body = \"body\""),
+            ("body = \"body\"\nmotion = \"bounce\"\ninertia = { name = \"wheel", 7),
+            "body.z is given twice ([[coordinates]] 1 and 2)",
+        ),
         (edit("\"wheel.z\" = -1 }", "\"wheel.z\" = \"(body.mass\" }"), ("(body.mass", 0), "not closed"),
         (
             format!("{TWO_DOF}\n[[parameters]]\nname = \"seat.x\"\ndefault = 1\nunit = \"furlong\"\n"),

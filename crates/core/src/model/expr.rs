@@ -66,7 +66,17 @@ impl Expr {
         let e = parser.sum()?;
         parser.skip_space();
         if parser.at < text.len() {
-            return Err(parser.error(parser.at..text.len(), "unexpected text after the expression"));
+            let rest = &text[parser.at..];
+            let message = match rest.chars().next() {
+                Some(op @ ('^' | '%')) => {
+                    format!("{op:?} is not an operator of the expressions: they have + - * / and parentheses (write x * x for a square)")
+                }
+                _ if rest.starts_with("**") => {
+                    "\"**\" is not an operator of the expressions: they have + - * / and parentheses (write x * x for a square)".to_string()
+                }
+                _ => "unexpected text after the expression".to_string(),
+            };
+            return Err(parser.error(parser.at..text.len(), message));
         }
         Ok(e)
     }

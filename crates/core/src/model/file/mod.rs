@@ -240,6 +240,19 @@ impl Builder<'_> {
         self.check_header(&file)?;
         let mut parameters = Parameters::default();
         let coordinates = file.coordinates.iter().map(|c| self.coordinate(c, &mut parameters)).collect::<Result<Vec<_>>>()?;
+        for (k, c) in coordinates.iter().enumerate() {
+            if let Some(first) = coordinates[..k].iter().position(|d| d.body == c.body && d.motion == c.motion) {
+                return self.error(
+                    file.coordinates[k].body.span(),
+                    format!(
+                        "{} is given twice ([[coordinates]] {} and {}): a body has one coordinate per motion, so rename this body or give it another motion",
+                        c.names()[0],
+                        first + 1,
+                        k + 1
+                    ),
+                );
+            }
+        }
         for p in &file.parameters {
             let parameter = self.parameter(p)?;
             parameters.add(parameter, p.name.span());
@@ -281,6 +294,7 @@ impl Builder<'_> {
             outputs: Vec::new(),
         };
         model.derive_signals();
+        self.check_geometries(&model, &file)?;
         self.static_loads(&mut model, &file, &liftoffs)?;
         self.check_names(&model, &file, &parameters.spans)?;
         let notes = self.check_system(&model, &file)?;
@@ -607,6 +621,43 @@ impl Builder<'_> {
                 return self.error(
                     span.clone(),
                     format!("variable name {name} is given twice: rename one of the bodies, elements, roads, points or parameters"),
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Every geometry coefficient finite at the defaults (else the coefficient's place: a
+    /// division by zero), and no element whose coefficients are all 0 (it would act on nothing).
+    fn check_geometries(&self, model: &Model, file: &File) -> Result<()> {
+        let parameters = model.defaults();
+        let names: Vec<String> = model.coordinates.iter().map(|c| c.names()[0].clone()).collect();
+        let written = file.elements.iter().map(|e| (&e.name, &e.geometry)).chain(file.points.iter().map(|p| (&p.name, &p.geometry)));
+        let read = model.elements.iter().map(|e| &e.geometry).chain(model.points.iter().map(|p| &p.geometry));
+        for ((name, table), geometry) in written.zip(read) {
+            for (key, coefficient) in table.get_ref() {
+                let i = names.iter().position(|n| n == key.get_ref());
+                let value = geometry.iter().find(|(j, _)| Some(*j) == i).map(|(_, e)| e.value(&parameters));
+                if let Some(v) = value.filter(|v| !v.is_finite()) {
+                    return self.error(
+                        coefficient.span(),
+                        format!(
+                            "{}'s coefficient of {} is {v} at the default parameters: a division by zero?",
+                            name.get_ref(),
+                            key.get_ref()
+                        ),
+                    );
+                }
+            }
+        }
+        for e in &file.elements {
+            if e.geometry.get_ref().values().all(|c| matches!(c.get_ref(), Coefficient::Number(x) if *x == 0.0)) {
+                return self.error(
+                    e.geometry.span(),
+                    format!(
+                        "every coefficient of {}'s geometry is 0, so it acts on nothing: give its lever on each coordinate it moves, or remove it",
+                        e.name.get_ref()
+                    ),
                 );
             }
         }
