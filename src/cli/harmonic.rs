@@ -346,10 +346,16 @@ pub fn print(model: &Model, e: &Excitation, r: &Response) {
             .collect();
         println!("road at each wheel: {}", wheels.join(", "));
     }
-    println!("{:<30} {:>14} {:>10} {:>14}", "output", "steady ampl.", "phase deg", "run tail ampl.");
+    let width = r.outputs.iter().map(|t| t.name.chars().count()).fold(30, usize::max);
+    println!("{:<width$} {:>14} {:>10} {:>14}", "output", "steady ampl.", "phase deg", "run tail ampl.");
     for t in &r.outputs {
         let tail = t.tail_amplitude.map_or("-".to_string(), |a| sci(a, 6));
-        println!("{:<30} {:>14} {:>10.2} {:>14}", t.name, sci(t.steady.amplitude, 6), degrees(t.steady.phase), tail);
+        // An output that does not move has no phase (its amplitude is 0 to roundoff).
+        let (amplitude, phase) = match t.steady.amplitude {
+            0.0 => ("0".to_string(), "-".to_string()),
+            a => (sci(a, 6), format!("{:.2}", degrees(t.steady.phase))),
+        };
+        println!("{:<width$} {amplitude:>14} {phase:>10} {tail:>14}", t.name);
     }
     let deviation = largest_tail_deviation(r).map_or("-".to_string(), |d| format!("{:.2e}", d));
     if e.hold {

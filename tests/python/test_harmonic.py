@@ -15,6 +15,7 @@ import fmpy
 import numpy as np
 import pytest
 
+import cli
 import fmus
 import oracle
 from oracle import LINEAR as MODELS
@@ -71,3 +72,18 @@ def sampled_response(m, names, omega):
     u = m.road_vector(1.0 + 0j, 1j * omega)
     x = np.linalg.solve(np.exp(1j * omega * H) * np.eye(Phi.shape[0]) - Phi, Gamma @ u)
     return Cy @ x + Dy @ u * np.exp(-1j * omega * H)
+
+
+def test_an_output_that_does_not_move_has_amplitude_zero_and_no_phase():
+    """A left-right symmetric half car on a road in phase on both tracks does not roll: its
+    roll's steady state was printed as 1e-17 with a phase; it is 0 (the solve's roundoff bound
+    covers it), shown without a phase, while the asymmetric car's roll is not."""
+    args = ["harmonic", "HalfCar", "--wavelength", 9, "--speed", "50km/h"]
+    symmetric = ["--set", "left.distance=0.75", "--set", "right.distance=0.75"]
+    still = cli.json_of(*args, *symmetric)["outputs"]
+    for name in ["body.roll", "body.rollRate", "body.rollAcc"]:
+        assert still[name]["amplitude"] == 0.0, name
+    assert still["body.z"]["amplitude"] > 1e-3
+    assert cli.json_of(*args)["outputs"]["body.roll"]["amplitude"] > 1e-5
+    row = next(line for line in cli.run(*args, *symmetric).stdout.splitlines() if line.startswith("body.roll "))
+    assert row.split()[1:3] == ["0", "-"], row
