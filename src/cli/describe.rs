@@ -35,9 +35,10 @@ impl DescribeArgs {
         if let Some(note) = args::linearization(model, "the state space", "`ridefmu simulate` runs the model itself") {
             println!("{note}");
         }
-        println!("{:<34} {:>14} {:>14}  unit", "parameter", "value", "default");
+        let width = model.parameters.iter().map(|p| p.name.chars().count()).fold(34, usize::max);
+        println!("{:<width$} {:>14} {:>14}  unit", "parameter", "value", "default");
         for (p, value) in model.parameters.iter().zip(&parameters) {
-            println!("{:<34} {:>14} {:>14}  {}", p.name, value, p.default, p.unit.name());
+            println!("{:<width$} {:>14} {:>14}  {}", p.name, value, p.default, p.unit.name());
         }
         let names = |list: Vec<(&str, &str)>| list.iter().map(|(n, u)| format!("{n} ({u})")).collect::<Vec<_>>().join(", ");
         println!("states:  {}", names(model.states.iter().map(|(n, u)| (n.as_str(), u.name())).collect()));

@@ -50,18 +50,19 @@ pub fn run(model: &Model, parameters: &[f64], s0: f64, as_json: bool) -> Result<
         println!("{note}");
     }
     println!("{}: white-noise force of level S0 = {s0} N^2 s/rad on every wheel (two-sided, uncorrelated), beta = {beta} s", model.name);
-    println!("{:<16} {:>14} {:>14} {:>18} {:>10}", "coordinate", "modal-diagonal", "exact", "modal x beta/S0", "error");
+    let width = rows.iter().map(|r| r.coordinate.chars().count()).fold(16, usize::max);
+    println!("{:<width$} {:>14} {:>14} {:>18} {:>10}", "coordinate", "modal-diagonal", "exact", "modal x beta/S0", "error");
     for r in &rows {
         match (r.modal_diagonal, r.exact) {
             (Some(modal), Some(exact)) => println!(
-                "{:<16} {:>14} {:>14} {:>18} {:>9.3}%",
+                "{:<width$} {:>14} {:>14} {:>18} {:>9.3}%",
                 r.coordinate,
                 sci(modal, 6),
                 sci(exact, 6),
                 sci(modal * beta / s0, 5),
                 100.0 * (modal / exact - 1.0)
             ),
-            _ => println!("{:<16} {:>14} {:>14}", r.coordinate, "unbounded", "unbounded"),
+            _ => println!("{:<width$} {:>14} {:>14}", r.coordinate, "unbounded", "unbounded"),
         }
     }
     if rows.iter().any(|r| r.exact.is_none()) {
