@@ -191,7 +191,7 @@ def test_bad_arguments_are_errors():
         (["--road", "file:/no/such/road.csv"], "/no/such/road.csv"),
         (["--set", "nosuch=1"], "neither QuarterCar2DOF nor the road has a variable"),
         (["--set", "iso8608.class=9"], "iso8608.class = 9 is not one of 1 to 8"),
-        (["--speed=-3"], "positive speed"),
+        (["--speed=-3"], "the car drives forward along the road, so a speed is a positive number"),
     ]:
         done = cli.run("simulate", "QuarterCar2DOF", "--duration", 0.1, *args)
         assert done.returncode != 0 and message in done.stderr, (args, done.stderr)
