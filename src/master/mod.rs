@@ -138,10 +138,12 @@ impl Plan {
             settings.push((Target::Road, "wheelbase".into(), Setting::Real(b)));
         }
         settings.extend(sets);
-        let spacing = settings.iter().rev().find_map(|(target, n, v)| match (target, n.as_str(), v) {
-            (Target::Road, "iso8608.spacing", Setting::Real(x)) => Some(*x),
+        // The road's setting of `name` that takes effect: the last one given.
+        let road = |name: &str| settings.iter().rev().find(|(target, n, _)| *target == Target::Road && n == name).map(|(_, _, v)| v);
+        let spacing = match road("iso8608.spacing") {
+            Some(Setting::Real(x)) => Some(*x),
             _ => None,
-        });
+        };
         let random = settings.iter().any(|(_, n, v)| n == "profile" && matches!(v, Setting::Integer(2)));
         // On a random road the default step crosses one road sample, so that the road is linear
         // over every step and the coupled step exact.
@@ -166,20 +168,12 @@ impl Plan {
             )));
         }
         let steps = (duration / h).round().max(1.0) as usize;
-        let real = |name: &str| {
-            settings.iter().rev().find_map(|(target, n, v)| match (target, v) {
-                (Target::Road, Setting::Real(x)) if n == name => Some(*x),
-                _ => None,
-            })
+        let start = match road("start.distance") {
+            Some(Setting::Real(x)) => *x,
+            _ => 0.0,
         };
-        let file = settings.iter().rev().find_map(|(target, n, v)| match (target, v) {
-            (Target::Road, Setting::Text(path)) if n == "file" => Some(path.clone()),
-            _ => None,
-        });
-        let warnings = match file {
-            Some(path) if !random => {
-                settings::measured_road(&path, real("start.distance").unwrap_or(0.0), options.speed, steps as f64 * h)?
-            }
+        let warnings = match road("file") {
+            Some(Setting::Text(path)) if !random => settings::measured_road(path, start, options.speed, steps as f64 * h)?,
             _ => None,
         };
         Ok(Plan { settings, parameters, h, steps, warnings: warnings.into_iter().collect() })
