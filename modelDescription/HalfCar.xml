@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{d80ff77c-ea37-5397-8e75-95c1f096e5f7}" description="Half car: body bounce and roll on left and right wheels, with anti-roll bar (thesis §2.2.4, matrices 2.27–2.29)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{f4727546-e5fe-8538-958f-044b6fc2532d}" description="Half car: body bounce and roll on left and right wheels, with anti-roll bar (thesis §2.2.4, matrices 2.27–2.29)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="3" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -53,7 +53,7 @@
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
     <Category name="logStatusError" description="Calls that return fmi2Error: what was wrong (always logged)"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal (always logged)"/>
-    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (only when named: logging on alone leaves it off)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2DOF" guid="{e7ac6b00-feb1-526c-a15a-6a916d798cee}" description="Quarter car, two degrees of freedom: body and wheel bounce (thesis §2.2.2, eq. 2.6–2.12)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2DOF" guid="{84dd72b9-8996-8c90-a7ac-6b00feb1526c}" description="Quarter car, two degrees of freedom: body and wheel bounce (thesis §2.2.2, eq. 2.6–2.12)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuarterCar2DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="QuarterCar2DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="3" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -41,7 +41,7 @@
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
     <Category name="logStatusError" description="Calls that return fmi2Error: what was wrong (always logged)"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal (always logged)"/>
-    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (only when named: logging on alone leaves it off)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>

@@ -35,7 +35,7 @@ pub fn model(name: Option<&str>, file: Option<&Path>) -> Result<Chosen> {
 }
 
 fn from_file(path: &Path) -> Result<Chosen> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = ridefmu_core::model::file::read(path)?;
     let definition = Definition::from_resource(&path.display().to_string(), &text)?;
     let model = definition.model().expect("model files are cars").clone();
     Ok(Chosen { model, definition, file: Some(path.to_path_buf()) })

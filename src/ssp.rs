@@ -223,7 +223,7 @@ fn ssd(name: &str, components: &[Component], connections: &[Connection]) -> Stri
 type Values = Vec<(String, Start)>;
 
 /// The parameter values a car's system binds: the road's profile choice and its geometry from
-/// the car, and the car's physical parameters at their defaults (there to be edited).
+/// the car (wheelbase and track width), and the car's physical parameters at their defaults (there to be edited).
 fn bindings(car: &Definition, road: &Definition) -> (Values, Values) {
     let model = car.model().expect("a car");
     let start =
@@ -232,6 +232,9 @@ fn bindings(car: &Definition, road: &Definition) -> (Values, Values) {
         ["profile", "iso8608.class", "seed", "tracks"].iter().map(|n| (n.to_string(), start(road, n))).collect();
     if let Some(b) = wheelbase(model, &model.defaults()) {
         road_values.push(("wheelbase".into(), Start::Real(b)));
+    }
+    if let Some(width) = model.track_width(&model.defaults()) {
+        road_values.push(("track".into(), Start::Real(width)));
     }
     let car_values = car
         .table

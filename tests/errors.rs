@@ -220,7 +220,7 @@ fn instantiate_refuses_wrong_guid_type_name_and_callbacks() {
     let callbacks = callbacks();
     let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     assert!(instantiate("wrong-guid", sys::fmi2Type_fmi2CoSimulation, &wrong, &*callbacks).is_null());
-    assert!(last_message("wrong-guid").contains("fmuGUID {00000000-0000-0000-0000-000000000000} does not match QuarterCar2DOF"));
+    assert!(last_message("wrong-guid").contains("fmuGUID {00000000-0000-0000-0000-000000000000} does not match"));
     assert!(instantiate("wrong-type", 7, &guid, &*callbacks).is_null());
     assert!(last_message("wrong-type").contains("fmuType 7 is neither Model Exchange (0) nor Co-Simulation (1)"));
     assert!(instantiate("", sys::fmi2Type_fmi2CoSimulation, &guid, &*callbacks).is_null());

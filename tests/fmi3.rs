@@ -409,9 +409,7 @@ fn instantiation_refuses_what_it_must() {
     };
     let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     assert!(cs("wrong-token", wrong.as_ptr(), path.as_ptr(), false, &[], None).is_null());
-    assert!(
-        last_message3("wrong-token").contains("instantiationToken {00000000-0000-0000-0000-000000000000} does not match QuarterCar2DOF")
-    );
+    assert!(last_message3("wrong-token").contains("instantiationToken {00000000-0000-0000-0000-000000000000} does not match"));
     assert!(cs("null-token", std::ptr::null(), path.as_ptr(), false, &[], None).is_null());
     assert!(last_message3("null-token").contains("instantiationToken is NULL"));
     assert!(cs("  ", good.as_ptr(), path.as_ptr(), false, &[], None).is_null());
@@ -421,8 +419,9 @@ fn instantiation_refuses_what_it_must() {
     let elsewhere = CString::new("/nonexistent/resources/").unwrap();
     assert!(cs("elsewhere", good.as_ptr(), elsewhere.as_ptr(), false, &[], None).is_null());
     assert!(last_message3("elsewhere").contains("cannot read /nonexistent/resources/model.toml"));
-    assert!(cs("event-mode", good.as_ptr(), path.as_ptr(), true, &[], None).is_null());
-    assert!(last_message3("event-mode").contains("eventModeUsed = true"));
+    assert!(cs("event-mode-used", good.as_ptr(), path.as_ptr(), true, &[], None).is_null());
+    // Its own name: another test logs an instance called "event-mode" at the same time.
+    assert!(last_message3("event-mode-used").contains("eventModeUsed = true"));
     let road = table(model).variable("road.z").unwrap() as u32;
     let body = table(model).variable("body.z").unwrap() as u32;
     assert!(cs("not-intermediate", good.as_ptr(), path.as_ptr(), false, &[body], Some(feed_inputs)).is_null());

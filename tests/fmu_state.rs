@@ -1,11 +1,11 @@
 //! FMU states through the packaged binaries: restoring and re-running is bit-identical, also in
 //! a fresh instance from serialized bytes; truncated, corrupted, foreign and random blobs are
-//! refused with a reason and change nothing; and a property test throws mutated and random
-//! bytes at fmi2DeSerializeFMUstate.
+//! refused with a reason and change nothing; and property tests throw mutated and random bytes
+//! at fmi2DeSerializeFMUstate, sealed or damaged inside a right seal.
 
 mod common;
 
-use common::fuzz::{Blobs, FmuState, deserialization_survives};
+use common::fuzz::{Blobs, FmuState, deserialization_survives, mutated};
 use common::*;
 use fmi_sys::fmi2 as sys;
 
@@ -182,4 +182,57 @@ fn deserialization_survives_mutated_and_random_bytes() {
     let valid = serialize(&r, state);
     free(&r, state);
     deserialization_survives(&r, &twin, &valid, 2024, 200_000);
+}
+
+/// `valid` with its payload damaged as [`mutated`] damages a blob, and sealed again with a right
+/// CRC-32 (the layout of crates/runtime/src/fmu/state.rs): the damage reaches the payload's
+/// reader instead of stopping at the seal.
+fn resealed(valid: &[u8], rng: &mut Lcg, case: usize) -> Vec<u8> {
+    let guid_length = u32::from_le_bytes(valid[12..16].try_into().unwrap()) as usize;
+    let payload_at = 16 + guid_length + 8;
+    let payload = mutated(&valid[payload_at..valid.len() - 4], rng, case);
+    let mut blob = valid[..payload_at - 8].to_vec();
+    blob.extend((payload.len() as u64).to_le_bytes());
+    blob.extend(&payload);
+    blob.extend(crc32fast::hash(&blob).to_le_bytes());
+    blob
+}
+
+#[test]
+fn damaged_payloads_of_nonlinear_units_are_refused_or_restore_an_instance_that_still_answers() {
+    // Each payload that reads rebuilds the unit at its parameters: 600 cases take 20 s.
+    const CASES: usize = 600;
+    for model in ["QuarterCarNonlinear", "FullCarNonlinear"] {
+        let r = running(model, &format!("reseal-{model}"));
+        let twin = running(model, &format!("reseal-twin-{model}"));
+        run(&r, 0.0, 5);
+        run(&twin, 0.0, 5);
+        let state = save(&r);
+        let valid = serialize(&r, state);
+        let mut rng = Lcg(29);
+        let (mut accepted, mut stepped) = (0, 0);
+        for case in 0..CASES {
+            let (status, restored) = deserialize(&r, &resealed(&valid, &mut rng, case));
+            if status != OK {
+                assert_eq!(status, ERROR);
+                assert!(restored.is_null());
+                continue;
+            }
+            // A payload that still reads (a changed number, say) is a state: set, it steps or
+            // refuses the step with a reason, and never takes the process down.
+            accepted += 1;
+            if unsafe { r.lib.fmi2SetFMUstate(r.c, restored) } == OK {
+                // At the saved time; a payload whose time was changed is refused the step.
+                let status = r.step(0.025, 0.005);
+                assert!([OK, ERROR, DISCARD].contains(&status));
+                stepped += (status == OK) as usize;
+            }
+            free(&r, restored);
+            assert_eq!(unsafe { r.lib.fmi2SetFMUstate(r.c, state) }, OK, "{:?}", messages(&r.name));
+        }
+        println!("{model}: {accepted} of {CASES} damaged payloads read, {stepped} of them stepped");
+        assert!(accepted > 0, "no damaged payload got past the reader: the test reached only its checks");
+        free(&r, state);
+        assert_eq!(run(&r, 0.025, 20), run(&twin, 0.025, 20));
+    }
 }

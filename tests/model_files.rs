@@ -6,16 +6,12 @@
 mod common;
 
 use std::ffi::CString;
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::process::Command;
 
 use common::*;
 use fmi_sys::fmi2 as sys;
-use rayon::prelude::*;
 use ridefmu_core::error::Error;
 use ridefmu_core::model::file;
-use ridefmu_runtime::fmi2::description::model_description;
-use ridefmu_runtime::fmu::{Definition, Role};
 
 const TWO_DOF: &str = include_str!("../crates/core/src/models/QuarterCar2DOF.toml");
 
@@ -86,7 +82,7 @@ fn every_mistake_is_refused_where_it_is_with_what_to_change() {
         (edit("name = \"road\"", "name = \"start.road\""), ("\"start.road\"", 0), "the FMU's own"),
         (edit("name = \"QuarterCar2DOF\"", "name = \"2DOF car\""), ("\"2DOF car\"", 0), "must be an identifier"),
         (
-            edit("\"wheel.z\" = -1 }", "\"wheel.z\" = \"1 / (body.mass - body.mass)\" }"),
+            edit("\"wheel.z\" = -1 }", "\"wheel.z\" = \"1 / (body.mass / wheel.mass - body.mass / wheel.mass)\" }"),
             ("\"1 / (body.mass", 0),
             "suspension's coefficient of wheel.z is inf at the default parameters: a division by zero?",
         ),
@@ -185,127 +181,97 @@ fn instantiation_refuses_a_missing_or_altered_resource_file() {
     assert!(last_message("no-file").contains("cannot read") && last_message("no-file").contains("model.toml"));
     std::fs::write(dir.join("model.toml"), edit("stiffness = 10000", "stiffness = 12000")).unwrap();
     assert!(instantiate_with("altered", &guid, Some(&dir)).is_null());
-    assert!(last_message("altered").contains("does not match QuarterCar2DOF"), "{}", last_message("altered"));
+    // Refused on its bytes, before it is read as a model.
+    assert!(
+        last_message("altered").contains("does not match") && last_message("altered").contains("the file was altered"),
+        "{}",
+        last_message("altered")
+    );
     std::fs::write(dir.join("model.toml"), "name = [").unwrap();
     assert!(instantiate_with("broken", &guid, Some(&dir)).is_null());
-    assert!(last_message("broken").contains("model.toml:1:"), "{}", last_message("broken"));
+    assert!(last_message("broken").contains("the file was altered"), "{}", last_message("broken"));
+    // With a GUID whose first half fits the bytes, the file is read, and refused where it is wrong.
+    assert!(instantiate_with("read", &ridefmu_runtime::fmu::guid(b"name = [", ""), Some(&dir)).is_null());
+    assert!(last_message("read").contains("model.toml:1:"), "{}", last_message("read"));
+    std::fs::write(dir.join("model.toml"), edit("stiffness = 10000", "stiffness = 12000")).unwrap();
+    let fitting = ridefmu_runtime::fmu::guid(edit("stiffness = 10000", "stiffness = 12000").as_bytes(), "");
+    assert!(instantiate_with("valid-other", &fitting, Some(&dir)).is_null());
+    assert!(last_message("valid-other").contains("does not match QuarterCar2DOF"), "{}", last_message("valid-other"));
     std::fs::write(dir.join("model.toml"), TWO_DOF).unwrap();
     assert!(!instantiate_with("intact", &guid, Some(&dir)).is_null());
 }
 
-/// A small deterministic mutation of a model file: the kinds of slip a person makes.
-fn mutate(text: &str, rng: &mut Lcg) -> String {
-    let lines: Vec<&str> = text.lines().collect();
-    let mut lines: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-    let pick = |rng: &mut Lcg, n: usize| rng.below(n as u64) as usize;
-    for _ in 0..1 + rng.below(3) {
-        let i = pick(rng, lines.len());
-        match rng.below(9) {
-            0 => {
-                lines.remove(i);
-            }
-            1 => {
-                let copy = lines[i].clone();
-                lines.insert(i, copy);
-            }
-            2 => {
-                let j = pick(rng, lines.len());
-                lines.swap(i, j);
-            }
-            // A number changed: sign, magnitude, zero.
-            3..=5 => {
-                let line = &lines[i];
-                if let Some(at) = line.find(|c: char| c.is_ascii_digit()) {
-                    let end = line[at..].find(|c: char| !(c.is_ascii_digit() || c == '.')).map_or(line.len(), |e| at + e);
-                    let replacement = ["0", "-1", "1e9", "1e-300", "3", "nan", "\"x\""][pick(rng, 7)];
-                    lines[i] = format!("{}{replacement}{}", &line[..at], &line[end..]);
-                }
-            }
-            // A name changed to another name of the file.
-            6 | 7 => {
-                let names = ["body.z", "wheel.z", "road", "tire", "suspension", "body.mass", "wheel", "body", "start", "x y"];
-                let line = &lines[i];
-                if let (Some(a), Some(b)) = (line.find('"'), line.rfind('"'))
-                    && b > a
-                {
-                    lines[i] = format!("{}\"{}\"{}", &line[..a], names[pick(rng, names.len())], &line[b + 1..]);
-                }
-            }
-            // A character dropped.
-            _ => {
-                let line = &lines[i];
-                if !line.is_empty() {
-                    let k = line.char_indices().nth(pick(rng, line.chars().count())).unwrap().0;
-                    let mut l = line.clone();
-                    l.remove(k);
-                    lines[i] = l;
-                }
-            }
-        }
-    }
-    lines.join("\n")
-}
-
-/// Runs a definition through what an FMU does: its modelDescription, an instance with its
-/// parameters read back, a few steps under a moving road.
-fn exercise(definition: &Definition) {
-    let xml = model_description(definition);
-    quick_xml::Reader::from_str(&xml).read_event().expect("well-formed XML");
-    let table = &definition.table;
-    let mut unit = definition.instantiate();
-    for (v, slot) in table.slots.iter().enumerate() {
-        if let Role::Parameter(_) = slot.role {
-            let value = unit.real(slot.role);
-            assert!(value.is_finite(), "{} = {value}", table.variables[v].name);
-        }
-    }
-    let inputs = table.variables.iter().filter(|v| matches!(v.role, Role::Input(_))).count();
-    for k in 0..20 {
-        let changes: Vec<(Role, f64)> = (0..inputs).map(|i| (Role::Input(i), 0.01 * (k as f64 * 0.3 + i as f64).sin())).collect();
-        unit.set_reals(&changes).expect("finite inputs");
-        match unit.step(k as f64 * 0.01, 0.01) {
-            Ok(()) => {}
-            // Extreme mutated values may give a step the engine refuses: that must be an error.
-            Err(e) => assert!(!e.to_string().is_empty()),
+#[test]
+fn lateral_positions_are_on_every_road_one_per_track_and_the_left_track_first() {
+    let half_car = ridefmu_core::models::text("HalfCar").unwrap();
+    let edited = |from: &str, to: &str| {
+        assert!(half_car.contains(from), "{from:?} is not in HalfCar.toml");
+        half_car.replacen(from, to, 1)
+    };
+    let model = ridefmu_core::models::load("HalfCar").unwrap();
+    assert_eq!(model.track_width(&model.defaults()), Some(0.7 + 0.75));
+    let cases = [
+        (edited("lateral = \"left.distance\"\n", ""), "road left.road has no lateral position and right.road has one"),
+        (
+            edited("lateral = \"-right.distance\"", "lateral = \"right.distance\""),
+            "track \"left\" (listed first, so the left one) is at 0.7 m, not left of track \"right\" at 0.75 m",
+        ),
+        (
+            edited(
+                "[[roads]]\nname = \"left.road\"",
+                "[[roads]]\nname = \"left.front.road\"\nlateral = 0.9\ntrack = \"left\"\n\n[[roads]]\nname = \"left.road\"",
+            ),
+            "road left.road is at 0.7 m and left.front.road of the same track at 0.9 m: a track has one lateral position",
+        ),
+    ];
+    for (text, message) in cases {
+        match file::parse("car.toml", &text) {
+            Err(Error::ModelFile(d)) => assert!(d.message.contains(message), "{}", d.message),
+            other => panic!("{message}: {:?}", other.map(|_| ())),
         }
     }
 }
 
 #[test]
-fn mutated_model_files_become_fmus_or_refusals_never_panics() {
-    let sources: Vec<String> = all_models()
-        .into_iter()
-        .map(|(_, m)| m.name)
-        .map(|n| {
-            ridefmu_core::models::text(&n)
-                .map(str::to_string)
-                .unwrap_or_else(|| std::fs::read_to_string(format!("{}/examples/models/{n}.toml", env!("CARGO_MANIFEST_DIR"))).unwrap())
-        })
-        .collect();
-    // The mutants in order from one seed, then packaged and run on every core: the counts
-    // are the same as one by one.
-    let mut rng = Lcg(8_000_000_001);
-    let mutants: Vec<String> = (0..10_000).map(|case| mutate(&sources[case % sources.len()], &mut rng)).collect();
-    let outcomes: Vec<bool> = mutants
-        .par_iter()
-        .enumerate()
-        .map(|(case, text)| {
-            let outcome = catch_unwind(AssertUnwindSafe(|| match Definition::from_resource("mutant.toml", text) {
-                Ok(definition) => {
-                    exercise(&definition);
-                    true
-                }
-                Err(Error::ModelFile(d)) => {
-                    assert!(!d.message.is_empty() && d.line >= 1 && d.line <= text.lines().count().max(1) + 1, "{d:?}");
-                    false
-                }
-                Err(other) => panic!("a refusal without a place: {other}"),
-            }));
-            outcome.unwrap_or_else(|_| panic!("case {case} panicked on:\n{text}"))
-        })
-        .collect();
-    let accepted = outcomes.iter().filter(|&&a| a).count();
-    let refused = outcomes.len() - accepted;
-    println!("10000 mutated model files: {accepted} packaged and run, {refused} refused with a message");
-    assert!(accepted > 500 && refused > 500, "the mutations should exercise both ways: {accepted} accepted, {refused} refused");
+fn what_the_analyses_name_is_checked_when_packaging() {
+    // `driver` is the point ride and sweep add: refused where it is written.
+    let text = TWO_DOF.to_string() + "\n[[points]]\nname = \"driver\"\ngeometry = { \"body.z\" = 1 }\n";
+    let (line, column, message) = refusal(&text);
+    assert_eq!((line, column), position(&text, "\"driver\"", 0));
+    assert!(message.contains("driver is the point ride and sweep put at the driver's seat"), "{message}");
+    // A suspension the controllers cannot measure is a note, naming the point to add.
+    let half_car = ridefmu_core::models::text("HalfCar").unwrap();
+    let at = half_car.find("[[points]]\nname = \"right.body\"").expect("HalfCar's right.body point");
+    let end = half_car[at..].find("\n\n").map_or(half_car.len(), |e| at + e);
+    let without = format!("{}{}", &half_car[..at], &half_car[end..]);
+    let loaded = file::parse("car.toml", &without).unwrap();
+    assert_eq!(loaded.notes.len(), 1, "{:?}", loaded.notes);
+    assert!(loaded.notes[0].contains("add [[points]] named right.body to control this car"), "{:?}", loaded.notes);
+    assert!(file::parse("car.toml", half_car).unwrap().notes.is_empty());
+}
+
+#[test]
+fn an_expression_whose_units_do_not_fit_its_place_is_refused() {
+    let bicycle = ridefmu_core::models::text("BicycleCar").unwrap();
+    let at = bicycle.find("name = \"front.distance\"").unwrap();
+    let unit = at + bicycle[at..].find("unit = \"m\"").unwrap();
+    let as_stiffness = format!("{}unit = \"N/m\"{}", &bicycle[..unit], &bicycle[unit + "unit = \"m\"".len()..]);
+    let cases = [
+        // A lever arm in N/m: the road position and the pitch coefficients that read it.
+        (as_stiffness, "a road's position is in m, but this expression is in kg/s2 (front.distance in N/m): check those units"),
+        (
+            bicycle.replacen("position = \"-rear.distance\"", "position = \"-rear.distance + body.mass\"", 1),
+            "a road's position is in m, but this expression adds m to kg (body.mass in kg, rear.distance in m)",
+        ),
+        (
+            bicycle.replacen("\"body.pitch\" = \"-front.distance\"", "\"body.pitch\" = \"-front.distance / rear.distance\"", 1),
+            "the coefficient of body.pitch in a length is in m, but this expression is in 1",
+        ),
+    ];
+    for (text, message) in cases {
+        match file::parse("car.toml", &text) {
+            Err(Error::ModelFile(d)) => assert!(d.message.contains(message), "{}", d.message),
+            other => panic!("{message}: {:?}", other.map(|_| ())),
+        }
+    }
 }

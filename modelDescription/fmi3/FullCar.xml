@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{9ec9eba8-7609-5dce-99b9-f9117dce8976}" description="Full car: body bounce, pitch and roll on four wheels, with anti-roll bars (Jazar, Vehicle Dynamics: Theory and Application, full-car example)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{5acaa6fc-8020-8528-b507-60929b0d5e2c}" description="Full car: body bounce, pitch and roll on four wheels, with anti-roll bars (Jazar, Vehicle Dynamics: Theory and Application, full-car example)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="3" providesIntermediateUpdate="true" recommendedIntermediateInputSmoothness="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -70,7 +70,7 @@
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
     <Category name="logStatusError" description="Calls that return fmi3Error: what was wrong"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (only when named: logging on alone leaves it off)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>

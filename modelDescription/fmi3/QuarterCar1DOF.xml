@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar1DOF" instantiationToken="{421c0ddc-bf2d-5f53-9a09-09ef54296b53}" description="Quarter car, one degree of freedom: body bounce on a suspension resting on the road (thesis §2.2.1, eq. 2.4–2.5)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar1DOF" instantiationToken="{d67457ac-18c3-8944-821c-0ddcbf2d5f53}" description="Quarter car, one degree of freedom: body bounce on a suspension resting on the road (thesis §2.2.1, eq. 2.4–2.5)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="QuarterCar1DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="QuarterCar1DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="3" providesIntermediateUpdate="true" recommendedIntermediateInputSmoothness="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -54,7 +54,7 @@
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
     <Category name="logStatusError" description="Calls that return fmi3Error: what was wrong"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (only when named: logging on alone leaves it off)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar2DOF" instantiationToken="{e7ac6b00-feb1-526c-a15a-6a916d798cee}" description="Quarter car, two degrees of freedom: body and wheel bounce (thesis §2.2.2, eq. 2.6–2.12)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar2DOF" instantiationToken="{84dd72b9-8996-8c90-a7ac-6b00feb1526c}" description="Quarter car, two degrees of freedom: body and wheel bounce (thesis §2.2.2, eq. 2.6–2.12)" generationTool="ridefmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="QuarterCar2DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="QuarterCar2DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="3" providesIntermediateUpdate="true" recommendedIntermediateInputSmoothness="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -54,7 +54,7 @@
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
     <Category name="logStatusError" description="Calls that return fmi3Error: what was wrong"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (only when named: logging on alone leaves it off)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Road" instantiationToken="{bca83dd2-b231-568a-b7a9-b7f7dee77713}" description="Road profile under the four wheels of a car: flat, harmonic, ISO 8608 random, a bump or a measured profile" generationTool="ridefmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Road" instantiationToken="{683065b1-0fee-838f-bca8-3dd2b231568a}" description="Road profile under the four wheels of a car: flat, harmonic, ISO 8608 random, a bump or a measured profile" generationTool="ridefmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Road" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Road" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="true" recommendedIntermediateInputSmoothness="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -34,7 +34,7 @@
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
     <Category name="logStatusError" description="Calls that return fmi3Error: what was wrong"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (only when named: logging on alone leaves it off)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>

@@ -19,13 +19,14 @@ use ridefmu_core::model::Model;
 use ridefmu_core::road::Tracks;
 use serde_json::{Value, json};
 
+use super::package::PackagedForRun;
 use super::plot::{self, Series};
-use super::shared::SpeedArg;
+use super::shared::{ModelArgs, SpeedArg};
 
 #[derive(Args)]
 pub struct CompareArgs {
-    /// A shipped car model's name.
-    model: String,
+    #[command(flatten)]
+    model: ModelArgs,
     /// ISO 8608 road class, A to H.
     #[arg(long, default_value = "C")]
     road_class: String,
@@ -50,8 +51,11 @@ pub struct CompareArgs {
 
 impl CompareArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = args::linear_only(args::model(Some(&self.model), None)?, "compare")?;
+        let chosen = args::linear_only(self.model.chosen()?, "compare")?;
+        // A model file's car is packaged for the co-simulated laws; the folder goes with it.
+        let packaged = PackagedForRun::new(&chosen, "compare")?;
         let options = Options {
+            car_fmu: packaged.as_ref().map(|p| p.fmu.clone()),
             road_class: self.road_class,
             speed: self.speed.value()?,
             duration: args::positive("--duration", self.duration)?,
@@ -71,6 +75,8 @@ struct Options {
     pub duration: f64,
     pub sets: Vec<String>,
     pub fmu_dir: PathBuf,
+    /// The car's FMU when it is a model file's, packaged for the run.
+    pub car_fmu: Option<PathBuf>,
     pub plot: Option<PathBuf>,
     pub json: bool,
 }
@@ -110,7 +116,14 @@ fn exact(model: &Model, sets: &[(String, f64)], law: Option<Law>, options: &Opti
     let parameters = args::parameters(&car, sets, false)?;
     let gd = ride::road_class(&options.road_class)?;
     let band = (Some(options.speed * ISO_8608_BAND.0), Some(options.speed * ISO_8608_BAND.1));
-    let ride = Ride::new(&car, &parameters, gd, options.speed, Tracks::Isotropic { width: 1.45 }, band)?;
+    let ride = Ride::new(
+        &car,
+        &parameters,
+        gd,
+        options.speed,
+        Tracks::Isotropic { width: car.track_width(&parameters).unwrap_or(ridefmu_core::road::DEFAULT_TRACK_WIDTH) },
+        band,
+    )?;
     Ok(exact_values(&ride::metrics(&car, &parameters, &ride)))
 }
 
@@ -125,6 +138,7 @@ fn simulated(model: &Arc<Model>, law: Law, options: &Options) -> Result<[f64; 4]
     run_options.settle = SETTLE;
     run_options.sets = sets;
     run_options.controller = Some(law);
+    run_options.car_fmu = options.car_fmu.clone();
     let run = master::run(model, &run_options)?;
     if run.stopped {
         return Err(Error::Invalid("interrupted: no comparison".into()));

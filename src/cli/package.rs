@@ -69,7 +69,7 @@ fn units(files: &[PathBuf], names: &[String]) -> Result<Vec<(Definition, Vec<Str
         units.push((definition, Vec::new()));
     }
     for path in files {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = file::read(path)?;
         let loaded = file::parse(&path.display().to_string(), &text)?;
         units.push((Definition::from_resource(&path.display().to_string(), &text)?, loaded.notes));
     }

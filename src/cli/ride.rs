@@ -49,7 +49,7 @@ impl RideArgs {
             None => chosen.model.clone(),
         };
         let parameters = self.common.parameters(&car)?;
-        let road = self.road.road()?;
+        let road = self.road.road(car.track_width(&parameters))?;
         let (x, y) = args::point("--seat", &self.seat)?;
         let model = ride::with_driver(&car, x, y)?;
         if self.equivalent && model.is_linear() {

@@ -77,9 +77,10 @@ pub struct RoadArgs {
     /// --track-width apart on an isotropic surface).
     #[arg(long, value_parser = ["independent", "identical", "isotropic"])]
     tracks: Option<String>,
-    /// Distance between the tracks for --tracks isotropic, m.
-    #[arg(long, default_value_t = 1.45)]
-    track_width: f64,
+    /// Distance between the tracks for --tracks isotropic, m (default: the model's, from its
+    /// roads' lateral positions, else 1.45).
+    #[arg(long)]
+    track_width: Option<f64>,
     /// The idealized road: white road velocity from 0 Hz to infinity (closed forms), instead of
     /// ISO 8608's band of 0.011 to 2.83 cycles/m at the speed.
     #[arg(long)]
@@ -95,7 +96,8 @@ pub struct RoadArgs {
 }
 
 impl RoadArgs {
-    pub fn road(self) -> Result<ride::Road> {
+    /// The road, on a car whose tracks are `car_track` apart where its model says.
+    pub fn road(self, car_track: Option<f64>) -> Result<ride::Road> {
         for (name, f) in [("--min-frequency", self.min_frequency), ("--max-frequency", self.max_frequency)] {
             if let Some(f) = f {
                 args::positive(name, f)?;
@@ -103,7 +105,9 @@ impl RoadArgs {
         }
         let tracks = match (self.coherent, self.tracks.as_deref()) {
             (true, _) | (_, Some("identical")) => Tracks::Identical,
-            (_, Some("isotropic")) => Tracks::Isotropic { width: args::positive("--track-width", self.track_width)? },
+            (_, Some("isotropic")) => Tracks::Isotropic {
+                width: args::positive("--track-width", self.track_width.or(car_track).unwrap_or(ridefmu_core::road::DEFAULT_TRACK_WIDTH))?,
+            },
             _ => Tracks::Independent,
         };
         let road = ride::Road::new(self.road_class, self.speed.value()?, tracks, self.white, self.min_frequency, self.max_frequency);

@@ -40,15 +40,20 @@ pub struct SimulateArgs {
     /// Set a car or road variable (repeatable): --set seed=7 --set body.mass=300
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
-    /// Write every road and car output at every step to this CSV file.
+    /// Write the road and car outputs (every one, or the --outputs) at every step (or every
+    /// --every steps) to this CSV file.
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
+    /// Write a CSV row every N steps only.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    every: usize,
     /// Draw the --outputs over time as an SVG figure.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
-    /// Outputs to draw, road or car (comma-separated).
-    #[arg(long, value_delimiter = ',', default_value = "front.left.z,body.z,body.a")]
-    outputs: Vec<String>,
+    /// Outputs, road or car (comma-separated), for the CSV's columns and the figure (default:
+    /// every output in the CSV; front.left.z, body.z and body.a in the figure).
+    #[arg(long, value_delimiter = ',')]
+    outputs: Option<Vec<String>>,
     /// Folder with the packaged FMUs (default: ./fmu, else the FMUs shipped with ridefmu).
     #[arg(long)]
     fmu_dir: Option<PathBuf>,
@@ -74,6 +79,7 @@ impl SimulateArgs {
             settle: self.settle,
             sets: self.set,
             outputs: self.outputs,
+            every: self.every,
             fmu_dir: shipped::fmu_folder(self.fmu_dir.as_deref())?,
             car_fmu: packaged.as_ref().map(|p| p.fmu.clone()),
             controller,
@@ -101,6 +107,7 @@ fn print_json(model: &Model, options: &master::Options, run: &master::Run) {
     let out = json!({
         "model": model.name,
         "road": options.road,
+        "road_unit": run.road.to_json(),
         "speed": options.speed,
         "step": run.step,
         "steps": run.steps,
@@ -126,6 +133,7 @@ fn print_table(model: &Model, options: &master::Options, run: &master::Run) {
         sci(h, 4),
         if run.stopped { ", stopped by Ctrl-C" } else { "" }
     );
+    println!("{}", run.road.describe());
     if let Some(law) = options.controller {
         println!("every corner closed by a SuspensionController running the {} law", law.name());
     }

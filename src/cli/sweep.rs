@@ -71,7 +71,8 @@ impl SweepArgs {
     pub fn run(self) -> Result<()> {
         let chosen = self.model.chosen()?;
         let parameters = args::parameters(&chosen.model, &args::assignments(&chosen.model, &self.set)?, false)?;
-        let road = self.road.road()?;
+        // The track width of the base design: a design that moves the wheels keeps it.
+        let road = self.road.road(chosen.model.track_width(&parameters))?;
         let (x, y) = args::point("--seat", &self.seat)?;
         let model = with_driver(&chosen.model, x, y)?;
         for (flag, n) in [("--grid", self.grid), ("--random", self.random), ("--lhs", self.lhs)] {

@@ -46,6 +46,7 @@ pub struct Functions {
     pub get_real: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status,
     pub set_real: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status,
     pub do_step: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
+    pub get_integer: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status,
     pub set_integer: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status,
     pub set_string: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2String) -> fmi2Status,
     pub set_real_input_derivatives:
@@ -77,6 +78,11 @@ unsafe extern "C" {
     );
 }
 
+/// The largest modelDescription.xml read, in bytes: a 1000-mass model's is a few MB.
+const MAX_DESCRIPTION: u64 = 64 << 20;
+/// The largest binary unpacked, in bytes: ridefmu's are a few MB.
+const MAX_BINARY: u64 = 256 << 20;
+
 impl Fmu {
     /// Opens `path`, unpacks its linux64 binary and its resources into a private temporary
     /// folder and loads the binary.
@@ -88,8 +94,15 @@ impl Fmu {
         archive
             .by_name("modelDescription.xml")
             .map_err(|e| fail("no modelDescription.xml", &e))?
+            .take(MAX_DESCRIPTION + 1)
             .read_to_string(&mut xml)
             .map_err(|e| fail("unreadable modelDescription.xml", &e))?;
+        if xml.len() as u64 > MAX_DESCRIPTION {
+            return Err(fail(
+                "modelDescription.xml",
+                &format!("larger than {MAX_DESCRIPTION} bytes, more than any FMU of this tool writes"),
+            ));
+        }
         let (model_name, guid, identifier, variables) = parse(&xml).map_err(|e| fail("modelDescription.xml", &e))?;
         let folder = private_folder().map_err(|e| fail("cannot create a temporary folder", &e))?;
         let binary = folder.join(format!("{identifier}.so"));
@@ -97,8 +110,15 @@ impl Fmu {
         archive
             .by_name(&format!("binaries/linux64/{identifier}.so"))
             .map_err(|e| fail("no linux64 binary", &e))?
+            .take(MAX_BINARY + 1)
             .read_to_end(&mut bytes)
             .map_err(|e| fail("unreadable binary", &e))?;
+        if bytes.len() as u64 > MAX_BINARY {
+            return Err(fail(
+                "binaries/linux64",
+                &format!("{identifier}.so is larger than {MAX_BINARY} bytes, more than any FMU of this tool holds"),
+            ));
+        }
         std::fs::write(&binary, bytes).map_err(|e| fail("cannot unpack the binary", &e))?;
         let resources = folder.join("resources");
         std::fs::create_dir(&resources).map_err(|e| fail("cannot unpack the resources", &e))?;
@@ -114,9 +134,9 @@ impl Fmu {
             if let Some(parent) = target.parent() {
                 std::fs::create_dir_all(parent).map_err(|e| fail("cannot unpack the resources", &e))?;
             }
-            let mut bytes = Vec::new();
-            entry.read_to_end(&mut bytes).map_err(|e| fail("unreadable resource", &e))?;
-            std::fs::write(&target, bytes).map_err(|e| fail("cannot unpack the resources", &e))?;
+            // Streamed: a resource (a measured road) may be larger than is worth holding in memory.
+            let mut unpacked = std::fs::File::create(&target).map_err(|e| fail("cannot unpack the resources", &e))?;
+            std::io::copy(&mut entry, &mut unpacked).map_err(|e| fail("unreadable resource", &e))?;
         }
         let uri = url::Url::from_directory_path(&resources).map_err(|()| fail("resources", &"not an absolute folder"))?;
         let resource_location = CString::new(uri.as_str()).map_err(|e| fail("resources", &e))?;
@@ -138,6 +158,7 @@ impl Fmu {
                 get_real: symbol!("fmi2GetReal"),
                 set_real: symbol!("fmi2SetReal"),
                 do_step: symbol!("fmi2DoStep"),
+                get_integer: symbol!("fmi2GetInteger"),
                 set_integer: symbol!("fmi2SetInteger"),
                 set_string: symbol!("fmi2SetString"),
                 set_real_input_derivatives: symbol!("fmi2SetRealInputDerivatives"),
@@ -361,6 +382,13 @@ impl<'a> Instance<'a> {
     pub fn get_real(&self, vrs: &[fmi2ValueReference], values: &mut [f64]) -> Result<()> {
         assert_eq!(vrs.len(), values.len());
         self.check("fmi2GetReal", unsafe { (self.fmu.functions.get_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) })
+    }
+
+    pub fn get_integer(&self, vrs: &[fmi2ValueReference], values: &mut [i32]) -> Result<()> {
+        assert_eq!(vrs.len(), values.len());
+        self.check("fmi2GetInteger", unsafe {
+            (self.fmu.functions.get_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        })
     }
 
     pub fn set_integer(&self, vrs: &[fmi2ValueReference], values: &[i32]) -> Result<()> {

@@ -24,8 +24,12 @@ use serde_json::Value;
 use crate::args;
 use crate::loader::{Fmu, Instance};
 use crate::ssp::{controller_name, wheelbase, wiring};
+pub use settings::RoadRecord;
 use settings::{Setting, Target, assign, parse_set, road_settings};
 pub use summary::Summary;
+
+/// The outputs a run's [`Traces`] keep when none are named: a road's, the body's.
+pub const DEFAULT_TRACES: [&str; 3] = ["front.left.z", "body.z", "body.a"];
 
 /// What to run.
 pub struct Options {
@@ -41,8 +45,11 @@ pub struct Options {
     pub settle: f64,
     /// `NAME=VALUE` for the car, the road or (as `controller.NAME`) the controllers.
     pub sets: Vec<String>,
-    /// The outputs, road or car, whose time histories [`Traces`] keeps.
-    pub outputs: Vec<String>,
+    /// The outputs, road or car, whose time histories [`Traces`] keeps (by default those of
+    /// [`DEFAULT_TRACES`] the car has), and, when given, the only ones the CSV has.
+    pub outputs: Option<Vec<String>>,
+    /// The CSV has a row every this many steps (1: every step).
+    pub every: usize,
     /// Folder with the packaged FMUs.
     pub fmu_dir: PathBuf,
     /// The car's FMU when it is not `fmu_dir`'s (a model file packaged for the run).
@@ -63,7 +70,8 @@ impl Options {
             step: None,
             settle: 0.0,
             sets: Vec::new(),
-            outputs: Vec::new(),
+            outputs: None,
+            every: 1,
             fmu_dir,
             car_fmu: None,
             controller: None,
@@ -112,6 +120,8 @@ struct Plan {
     parameters: Vec<f64>,
     h: f64,
     steps: usize,
+    /// The measured road's file, the last one set.
+    file: Option<String>,
     /// What the run does but doubts (a road file that looks like millimetres).
     warnings: Vec<String>,
 }
@@ -136,6 +146,9 @@ impl Plan {
         let parameters = args::parameters(model, &car_assignments, true)?;
         if let Some(b) = wheelbase(model, &parameters) {
             settings.push((Target::Road, "wheelbase".into(), Setting::Real(b)));
+        }
+        if let Some(width) = model.track_width(&parameters) {
+            settings.push((Target::Road, "track".into(), Setting::Real(width)));
         }
         settings.extend(sets);
         // The road's setting of `name` that takes effect: the last one given.
@@ -172,11 +185,15 @@ impl Plan {
             Some(Setting::Real(x)) => *x,
             _ => 0.0,
         };
-        let warnings = match road("file") {
-            Some(Setting::Text(path)) if !random => settings::measured_road(path, start, options.speed, steps as f64 * h)?,
+        let file = match road("file") {
+            Some(Setting::Text(path)) => Some(path.clone()),
             _ => None,
         };
-        Ok(Plan { settings, parameters, h, steps, warnings: warnings.into_iter().collect() })
+        let warnings = match &file {
+            Some(path) if !random => settings::measured_road(path, start, options.speed, steps as f64 * h)?,
+            _ => None,
+        };
+        Ok(Plan { settings, parameters, h, steps, file, warnings: warnings.into_iter().collect() })
     }
 }
 
@@ -243,6 +260,7 @@ pub struct Master<'a> {
     controllers: Vec<Instance<'a>>,
     wiring: Wiring,
     plan: Plan,
+    road_record: RoadRecord,
     /// The road's values at the step's start, at its end, and their slopes.
     u: Vec<f64>,
     next: Vec<f64>,
@@ -284,6 +302,7 @@ impl<'a> Master<'a> {
             instance.enter_initialization_mode()?;
         }
         road.exit_initialization_mode()?;
+        let road_record = RoadRecord::read(&fmus.road, &road, plan.file.clone())?;
         for c in &controllers {
             c.exit_initialization_mode()?;
         }
@@ -294,7 +313,7 @@ impl<'a> Master<'a> {
         road.get_real(&wiring.road, &mut u)?;
         car.set_real(&wiring.car_inputs, &u)?;
         car.exit_initialization_mode()?;
-        let mut master = Master { road, car, controllers, wiring, plan, u, next, du, r, y, done: 0 };
+        let mut master = Master { road, car, controllers, wiring, plan, road_record, u, next, du, r, y, done: 0 };
         master.read()?;
         Ok(master)
     }
@@ -328,6 +347,11 @@ impl<'a> Master<'a> {
     /// [`Master::car_values`].
     pub fn car_names(&self) -> &[String] {
         &self.wiring.car_names
+    }
+
+    /// The road as the Road unit has it after initialization.
+    pub fn road_record(&self) -> &RoadRecord {
+        &self.road_record
     }
 
     pub fn road_values(&self) -> &[f64] {
@@ -396,6 +420,9 @@ pub struct Traces {
 /// What a run keeps of its steps: the CSV rows, the drawn outputs and the summary.
 pub struct Recorder {
     csv: Option<(::csv::Writer<std::io::BufWriter<std::fs::File>>, PathBuf)>,
+    /// The CSV's columns after time, in the row of road then car values; every how many steps.
+    csv_columns: Vec<usize>,
+    every: usize,
     traces: Traces,
     summary: Summary,
     h: f64,
@@ -405,38 +432,59 @@ pub struct Recorder {
 impl Recorder {
     pub fn new(model: &Model, master: &Master, options: &Options) -> Result<Recorder> {
         let (road_all, car_all) = (master.road_names(), master.car_names());
+        // A column of the row of road then car values, by either's output name.
+        let column_of = |name: &str| {
+            road_all.iter().position(|n| n == name).or_else(|| car_all.iter().position(|n| n == name).map(|k| road_all.len() + k))
+        };
+        let named = |names: &[String]| {
+            names
+                .iter()
+                .map(|name| {
+                    column_of(name)
+                        .ok_or_else(|| Error::Invalid(format!("--outputs: {name:?} is neither a road nor a {} output", model.name)))
+                })
+                .collect::<Result<Vec<usize>>>()
+        };
+        let csv_columns = match &options.outputs {
+            Some(names) => named(names)?,
+            None => (0..road_all.len() + car_all.len()).collect(),
+        };
         let csv = match &options.csv {
             Some(path) => {
                 let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
                 let mut w = ::csv::Writer::from_writer(std::io::BufWriter::new(file));
-                let header =
-                    ["time".to_string()].into_iter().chain(road_all.iter().map(|n| format!("road.{n}"))).chain(car_all.iter().cloned());
+                let name =
+                    |c: usize| if c < road_all.len() { format!("road.{}", road_all[c]) } else { car_all[c - road_all.len()].clone() };
+                let header = ["time".to_string()].into_iter().chain(csv_columns.iter().map(|&c| name(c)));
                 w.write_record(header).map_err(|e| Error::io(path, e))?;
                 Some((w, path.clone()))
             }
             None => None,
         };
+        let traced: Vec<String> = match &options.outputs {
+            Some(names) => names.clone(),
+            None => DEFAULT_TRACES.iter().filter(|n| column_of(n).is_some()).map(|n| n.to_string()).collect(),
+        };
         let stride = master.planned_steps().div_ceil(4000).max(1);
-        let mut traces = Traces { names: Vec::new(), columns: Vec::new(), stride, points: Vec::new() };
-        for name in &options.outputs {
-            let column =
-                road_all.iter().position(|n| n == name).or_else(|| car_all.iter().position(|n| n == name).map(|k| road_all.len() + k));
-            traces
-                .columns
-                .push(column.ok_or_else(|| Error::Invalid(format!("--outputs: {name:?} is neither a road nor a {} output", model.name)))?);
-            traces.names.push(name.clone());
-            traces.points.push(Vec::new());
-        }
+        let columns = named(&traced)?;
+        let points = vec![Vec::new(); traced.len()];
+        let traces = Traces { names: traced, columns, stride, points };
         let summary = Summary::new(model, car_all, master.parameters(), master.step_size())?;
-        Ok(Recorder { csv, traces, summary, h: master.step_size(), settle: options.settle })
+        if options.every == 0 {
+            return Err(Error::Invalid("--every 0 writes no row: give 1 (every step) or more".into()));
+        }
+        Ok(Recorder { csv, csv_columns, every: options.every, traces, summary, h: master.step_size(), settle: options.settle })
     }
 
     /// The outputs after `k` steps.
     pub fn record(&mut self, k: usize, r: &[f64], y: &[f64]) -> Result<()> {
         let t = k as f64 * self.h;
         self.summary.add(y, t >= self.settle);
-        if let Some((w, path)) = &mut self.csv {
-            let row = std::iter::once(t).chain(r.iter().copied()).chain(y.iter().copied()).map(|v| format!("{v:e}"));
+        if let Some((w, path)) = &mut self.csv
+            && k.is_multiple_of(self.every)
+        {
+            let value = |c: usize| if c < r.len() { r[c] } else { y[c - r.len()] };
+            let row = std::iter::once(t).chain(self.csv_columns.iter().map(|&c| value(c))).map(|v| format!("{v:e}"));
             w.write_record(row).map_err(|e| Error::io(path.as_path(), e))?;
         }
         let traces = &mut self.traces;
@@ -464,6 +512,7 @@ pub struct Run {
     pub stopped: bool,
     /// What the run did but doubts, for the user to read.
     pub warnings: Vec<String>,
+    pub road: RoadRecord,
     pub summary: Summary,
     pub traces: Traces,
 }
@@ -518,7 +567,7 @@ pub fn run(model: &Arc<Model>, options: &Options) -> Result<Run> {
     }
     progress.finish_and_clear();
     let (summary, traces) = recorder.finish()?;
-    let (step, done, warnings) = (master.step_size(), master.steps_done(), master.plan.warnings.clone());
+    let (step, done, warnings, road) = (master.step_size(), master.steps_done(), master.plan.warnings.clone(), master.road_record.clone());
     master.terminate()?;
-    Ok(Run { step, steps: done, stopped: done < steps, warnings, summary, traces })
+    Ok(Run { step, steps: done, stopped: done < steps, warnings, road, summary, traces })
 }

@@ -115,3 +115,73 @@ pub fn measured_road(path: &str, start: f64, speed: f64, duration: f64) -> Resul
         )
     }))
 }
+
+/// The road a run drove on, as the Road unit has it after initialization: what a reader of the
+/// results needs to reproduce it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoadRecord {
+    /// The Road unit's `profile`: 0 flat, 1 harmonic, 2 ISO 8608 random, 3 bump, 4 measured.
+    pub profile: i32,
+    /// ISO 8608 class 1..8 (A..H), and `Gd(n0)` where it overrides the class (> 0).
+    pub class: i32,
+    pub gd0: f64,
+    pub seed: i32,
+    /// 1 identical, 2 independent, 3 isotropic surface.
+    pub tracks: i32,
+    /// Track width and wheelbase, m.
+    pub track: f64,
+    pub wheelbase: f64,
+    /// The measured road's file.
+    pub file: Option<String>,
+}
+
+impl RoadRecord {
+    pub fn read(fmu: &Fmu, road: &Instance, file: Option<String>) -> Result<RoadRecord> {
+        let integers =
+            ["profile", "iso8608.class", "seed", "tracks"].map(|n| fmu.value_reference(n)).into_iter().collect::<Result<Vec<_>>>()?;
+        let reals = ["iso8608.Gd0", "track", "wheelbase"].map(|n| fmu.value_reference(n)).into_iter().collect::<Result<Vec<_>>>()?;
+        let (mut k, mut x) = ([0; 4], [0.0; 3]);
+        road.get_integer(&integers, &mut k)?;
+        road.get_real(&reals, &mut x)?;
+        Ok(RoadRecord { profile: k[0], class: k[1], seed: k[2], tracks: k[3], gd0: x[0], track: x[1], wheelbase: x[2], file })
+    }
+
+    fn tracks_name(&self) -> &'static str {
+        match self.tracks {
+            1 => "identical",
+            2 => "independent",
+            _ => "isotropic",
+        }
+    }
+
+    fn class_name(&self) -> String {
+        ride::ROAD_CLASSES.get(self.class as usize - 1).map_or_else(|| self.class.to_string(), |(c, _)| c.to_string())
+    }
+
+    /// One line for a summary's header.
+    pub fn describe(&self) -> String {
+        let profile = match self.profile {
+            0 => "flat".to_string(),
+            1 => "harmonic".to_string(),
+            2 if self.gd0 > 0.0 => format!("ISO 8608 random, Gd(n0) = {} m3, seed {}, {} tracks", self.gd0, self.seed, self.tracks_name()),
+            2 => format!("ISO 8608 class {} random, seed {}, {} tracks", self.class_name(), self.seed, self.tracks_name()),
+            3 => "half-sine bump".to_string(),
+            _ => format!("measured, {}", self.file.as_deref().unwrap_or("")),
+        };
+        format!("road: {profile}; track width {} m, wheelbase {} m", self.track, self.wheelbase)
+    }
+
+    pub fn to_json(&self) -> serde_json::Value {
+        let profile = ["flat", "harmonic", "iso8608", "bump", "file"].get(self.profile as usize).copied().unwrap_or("file");
+        serde_json::json!({
+            "profile": profile,
+            "class": (self.profile == 2 && self.gd0 == 0.0).then(|| self.class_name()),
+            "Gd0": (self.profile == 2 && self.gd0 > 0.0).then_some(self.gd0),
+            "seed": (self.profile == 2).then_some(self.seed),
+            "tracks": (self.profile == 2).then(|| self.tracks_name()),
+            "track_width": self.track,
+            "wheelbase": self.wheelbase,
+            "file": self.file,
+        })
+    }
+}

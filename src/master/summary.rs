@@ -1,6 +1,8 @@
-//! The ride summary of a run, gathered step by step: RMS, Wk-weighted RMS, peak and VDV of
-//! `body.a`, RMS and peak of suspension deflections and tire forces, tire lift-offs (a linear
-//! tire's pull on the road; a lift-off tire's time in the air) and bump-stop contacts.
+//! The ride summary of a run, gathered step by step: RMS, Wk-weighted RMS, peak and VDV of every
+//! vertical acceleration a person may sit on (a body's bounce that no tire carries, every body
+//! point's), RMS and peak of the other accelerations (pitch, roll, wheels), of suspension
+//! deflections and of tire forces, tire lift-offs (a linear tire's pull on the road; a lift-off
+//! tire's time in the air) and bump-stop contacts.
 
 use std::fmt::Write;
 
@@ -8,8 +10,8 @@ use nalgebra::DMatrix;
 use ridefmu_core::analysis::ride::static_loads;
 use ridefmu_core::analysis::weighting::wk_state_space;
 use ridefmu_core::engine::{Discrete, LANES, panels_for};
-use ridefmu_core::error::{Error, Result};
-use ridefmu_core::model::{ElementKind, Model, Quantity};
+use ridefmu_core::error::Result;
+use ridefmu_core::model::{ElementKind, Model, Motion, Quantity};
 use serde_json::{Map, Value, json};
 
 use crate::output::sci;
@@ -88,29 +90,43 @@ enum ContactKind {
     BumpStop,
 }
 
-/// The ride summary of a run.
-pub struct Summary {
-    body: Moments,
+/// A vertical acceleration a person may feel: its moments plain and Wk-weighted, and the
+/// fourth-power dose of its VDV.
+struct Exposure {
+    index: usize,
+    name: String,
+    plain: Moments,
     weighted: Moments,
     fourth_power: f64,
     weighting: Weighting,
-    /// `(output index, name, moments)` of suspension deflections and tire forces.
-    outputs: Vec<(usize, String, Moments)>,
+}
+
+/// The ride summary of a run.
+pub struct Summary {
+    exposures: Vec<Exposure>,
+    /// `(output index, name, unit, moments)` of the other accelerations, suspension deflections
+    /// and tire forces.
+    outputs: Vec<(usize, String, &'static str, Moments)>,
     contacts: Vec<Contact>,
     h: f64,
-    body_index: usize,
 }
 
 impl Summary {
     pub fn new(model: &Model, names: &[String], parameters: &[f64], h: f64) -> Result<Summary> {
         let index = |name: &str| names.iter().position(|n| n == name);
-        let body_index = index("body.a").ok_or_else(|| Error::Invalid(format!("{} has no body.a output", model.name)))?;
         let loads = static_loads(model, parameters);
-        let (mut outputs, mut contacts) = (Vec::new(), Vec::new());
+        // A wheel is a coordinate a tire acts on: its acceleration is no one's seat.
+        let carried_by_a_tire =
+            |i: usize| model.elements.iter().any(|e| e.kind == ElementKind::Tire && e.geometry.iter().any(|(c, _)| *c == i));
+        let (mut exposures, mut outputs, mut contacts) = (Vec::new(), Vec::new(), Vec::new());
         for output in &model.outputs {
             let source = index(&output.name).expect("every output is read");
-            match output.quantity {
-                Quantity::Deflection(e) if model.elements[e].kind == ElementKind::Suspension => {}
+            let unit = match output.quantity {
+                Quantity::Acceleration(i) if model.coordinates[i].motion == Motion::Bounce && !carried_by_a_tire(i) => None,
+                Quantity::Point(_, 2) => None,
+                Quantity::Acceleration(i) if model.coordinates[i].motion == Motion::Bounce => Some("m/s2"),
+                Quantity::Acceleration(_) => Some("rad/s2"),
+                Quantity::Deflection(e) if model.elements[e].kind == ElementKind::Suspension => Some("m"),
                 Quantity::TireForce(e) => {
                     let element = &model.elements[e];
                     let (kind, source) = match (element.kind, element.liftoff) {
@@ -123,34 +139,41 @@ impl Summary {
                         }
                     };
                     contacts.push(Contact { force: outputs.len(), source, kind, events: 0, time: 0.0, active: false });
+                    Some("N")
                 }
                 _ => continue,
+            };
+            match unit {
+                None => exposures.push(Exposure {
+                    index: source,
+                    name: output.name.clone(),
+                    plain: Moments::default(),
+                    weighted: Moments::default(),
+                    fourth_power: 0.0,
+                    weighting: Weighting::new(h),
+                }),
+                Some(unit) => outputs.push((source, output.name.clone(), unit, Moments::default())),
             }
-            outputs.push((source, output.name.clone(), Moments::default()));
         }
-        Ok(Summary {
-            body: Moments::default(),
-            weighted: Moments::default(),
-            fourth_power: 0.0,
-            weighting: Weighting::new(h),
-            outputs,
-            contacts,
-            h,
-            body_index,
-        })
+        Ok(Summary { exposures, outputs, contacts, h })
     }
 
     /// One sample of the car's outputs; `counted` once past the settling time.
     pub fn add(&mut self, y: &[f64], counted: bool) {
-        let a = y[self.body_index];
-        let aw = self.weighting.push(a);
+        for e in &mut self.exposures {
+            let a = y[e.index];
+            // The filter runs from the start, so that the settling time settles it too.
+            let aw = e.weighting.push(a);
+            if counted {
+                e.plain.add(a);
+                e.weighted.add(aw);
+                e.fourth_power += aw.powi(4) * self.h;
+            }
+        }
         if !counted {
             return;
         }
-        self.body.add(a);
-        self.weighted.add(aw);
-        self.fourth_power += aw.powi(4) * self.h;
-        for (index, _, moments) in &mut self.outputs {
+        for (index, _, _, moments) in &mut self.outputs {
             moments.add(y[*index]);
         }
         for c in &mut self.contacts {
@@ -168,14 +191,14 @@ impl Summary {
         }
     }
 
-    /// `{"body.a": {"rms", "rms_wk", "peak", "vdv"}, ...}`.
+    /// `{"body.a": {"rms", "rms_wk", "peak", "vdv"}, …, "body.pitchAcc": {"rms", "peak"}, …}`.
     pub fn to_json(&self) -> Value {
         let mut map = Map::new();
-        map.insert(
-            "body.a".into(),
-            json!({"rms": self.body.rms(), "rms_wk": self.weighted.rms(), "peak": self.body.peak, "vdv": self.fourth_power.powf(0.25)}),
-        );
-        for (k, (_, name, moments)) in self.outputs.iter().enumerate() {
+        for e in &self.exposures {
+            let vdv = e.fourth_power.powf(0.25);
+            map.insert(e.name.clone(), json!({"rms": e.plain.rms(), "rms_wk": e.weighted.rms(), "peak": e.plain.peak, "vdv": vdv}));
+        }
+        for (k, (_, name, _, moments)) in self.outputs.iter().enumerate() {
             let mut entry = Map::new();
             entry.insert("rms".into(), moments.rms().into());
             entry.insert("peak".into(), moments.peak.into());
@@ -200,24 +223,25 @@ impl Summary {
 
     /// The summary as the table `ridefmu simulate` prints.
     pub fn table(&self) -> String {
-        let mut s = format!("{:<30} {:>12} {:>12} {:>12} {:>12}\n", "output", "RMS", "Wk RMS", "peak", "VDV / events");
-        let b = &self.body;
-        let _ = writeln!(
-            s,
-            "{:<30} {:>12} {:>12} {:>12} {:>12}",
-            "body.a (m/s2)",
-            sci(b.rms(), 4),
-            sci(self.weighted.rms(), 4),
-            sci(b.peak, 4),
-            sci(self.fourth_power.powf(0.25), 4)
-        );
-        for (k, (_, name, m)) in self.outputs.iter().enumerate() {
+        let labels: Vec<String> = self
+            .exposures
+            .iter()
+            .map(|e| format!("{} (m/s2)", e.name))
+            .chain(self.outputs.iter().map(|(_, name, unit, _)| format!("{name} ({unit})")))
+            .collect();
+        let width = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0).max(30);
+        let mut s = format!("{:<width$} {:>12} {:>12} {:>12} {:>12}\n", "output", "RMS", "Wk RMS", "peak", "VDV / events");
+        for (e, label) in self.exposures.iter().zip(&labels) {
+            let (rms, wk, peak, vdv) = (e.plain.rms(), e.weighted.rms(), e.plain.peak, e.fourth_power.powf(0.25));
+            let _ = writeln!(s, "{label:<width$} {:>12} {:>12} {:>12} {:>12}", sci(rms, 4), sci(wk, 4), sci(peak, 4), sci(vdv, 4));
+        }
+        for (k, ((_, _, _, m), label)) in self.outputs.iter().zip(&labels[self.exposures.len()..]).enumerate() {
             let events = self.contacts.iter().find(|c| c.force == k).map_or(String::new(), |c| match c.kind {
                 ContactKind::Tension { .. } => c.events.to_string(),
                 ContactKind::LiftOff => format!("{} off, {} s", c.events, sci(c.time, 3)),
                 ContactKind::BumpStop => format!("{} hits, {} s", c.events, sci(c.time, 3)),
             });
-            let _ = writeln!(s, "{:<30} {:>12} {:>12} {:>12} {:>12}", name, sci(m.rms(), 4), "", sci(m.peak, 4), events);
+            let _ = writeln!(s, "{label:<width$} {:>12} {:>12} {:>12} {:>12}", sci(m.rms(), 4), "", sci(m.peak, 4), events);
         }
         s
     }

@@ -226,3 +226,14 @@ def test_semi_active_laws_never_push(model, law, tmp_path, fmu_dir):
         assert np.all((200.0 <= damping) & (damping <= 3000.0))
         # Both ends of the range are used, and the force is not trivially 0.
         assert damping.min() == 200.0 and damping.max() == 3000.0 and np.abs(force).max() > 100.0
+
+
+def test_compare_takes_a_model_file_as_the_other_analyses_do(tmp_path, fmu_dir):
+    """`compare --model FILE` packages the file's car for its co-simulated laws: the same file
+    as the shipped QuarterCar2DOF under another name gives the same table, to the bit."""
+    text = (cli.ROOT / "crates/core/src/models/QuarterCar2DOF.toml").read_text()
+    model = tmp_path / "own.toml"
+    model.write_text(text.replace('name = "QuarterCar2DOF"', 'name = "OwnQuarterCar"'))
+    shipped = cli.json_of("compare", "QuarterCar2DOF", "--duration", "2", "--fmu-dir", fmu_dir)
+    own = cli.json_of("compare", "--model", model, "--duration", "2", "--fmu-dir", fmu_dir)
+    assert own["laws"] == shipped["laws"] and own["carpet"] == shipped["carpet"]

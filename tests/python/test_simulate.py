@@ -167,8 +167,7 @@ def test_bump_response_equals_lsim_of_the_state_space(model, tmp_path):
 
 def test_csv_plot_and_summary(tmp_path):
     out, figure = tmp_path / "run.csv", tmp_path / "run.svg"
-    done = cli.run("simulate", "HalfCar", "--road", "harmonic", "--duration", 2, "--out", out, "--plot", figure,
-                   "--outputs", "front.left.z,body.roll,left.tire.force")
+    done = cli.run("simulate", "HalfCar", "--road", "harmonic", "--duration", 2, "--out", out, "--plot", figure)
     assert done.returncode == 0, done.stderr
     with open(out) as file:
         rows = list(csv.DictReader(file))
@@ -270,3 +269,103 @@ def test_a_setting_of_the_wrong_type_names_what_to_give():
                              ("body.mass=heavy", 'body.mass is a Real variable: give a number, not "heavy"')]:
         done = cli.run("simulate", "QuarterCar2DOF", "--duration", 0.1, "--set", setting)
         assert done.returncode != 0 and message in done.stderr, (setting, done.stderr)
+
+
+def _pickup(path):
+    """FullCar's model file made a pickup: 1.6 m between its tracks (lateral positions from its
+    left and right distances of 0.8 m) and 3.2 m between its axles."""
+    text = (cli.ROOT / "crates/core/src/models/FullCar.toml").read_text().replace('name = "FullCar"', 'name = "Pickup"')
+    for name, value in [("left.distance", 0.8), ("right.distance", 0.8), ("front.distance", 1.5), ("rear.distance", 1.7)]:
+        at = text.index(f'name = "{name}"')
+        start = text.index("default = ", at)
+        text = text[:start] + f"default = {value}" + text[text.index("\n", start):]
+    path.write_text(text)
+    return path
+
+
+def test_the_road_unit_takes_the_cars_track_width_and_wheelbase(tmp_path):
+    """The Road unit runs on the car's own geometry, and simulate's header and JSON say what
+    road it was: profile, class, seed, coherence, track width, wheelbase."""
+    pickup = _pickup(tmp_path / "pickup.toml")
+    done = cli.run("simulate", "--model", pickup, "--road", "iso8608:D", "--speed", 15, "--duration", 1)
+    assert done.returncode == 0, done.stderr
+    assert "road: ISO 8608 class D random, seed 1, isotropic tracks; track width 1.6 m, wheelbase 3.2 m" in done.stdout
+    road = cli.json_of("simulate", "--model", pickup, "--road", "iso8608:D", "--speed", 15, "--duration", 1, "--set", "seed=7")["road_unit"]
+    assert road == {"profile": "iso8608", "class": "D", "Gd0": None, "seed": 7, "tracks": "isotropic",
+                    "track_width": 1.6, "wheelbase": 3.2, "file": None}
+    # A --set of the road's own geometry still wins.
+    road = cli.json_of("simulate", "--model", pickup, "--duration", 1, "--set", "track=1.7")["road_unit"]
+    assert road["track_width"] == 1.7
+
+
+def test_ride_on_an_isotropic_surface_takes_the_cars_track_width(tmp_path):
+    """`ride --tracks isotropic` puts the tracks the car's width apart unless told otherwise."""
+    pickup = _pickup(tmp_path / "pickup.toml")
+    ride = lambda *extra: cli.json_of("ride", "--model", pickup, "--road-class", "C", "--speed", 20, "--tracks", "isotropic", *extra)
+    own, told, default = ride(), ride("--track-width", 1.6), ride("--track-width", 1.45)
+    assert own["metrics"] == told["metrics"]
+    assert own["metrics"]["body.rollAcc"]["rms"] != default["metrics"]["body.rollAcc"]["rms"]
+
+
+def _csv_columns(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array(rows[1:], dtype=float)
+
+
+def test_the_summary_covers_every_acceleration_the_model_has(tmp_path):
+    """Every vertical acceleration a person may sit on (the body's, every body point's) has RMS,
+    Wk RMS, peak and VDV; pitch, roll and wheel accelerations have RMS and peak: each equal to
+    the statistics of its column of the run's own CSV."""
+    out = tmp_path / "run.csv"
+    done = cli.json_of("simulate", "FullCar", "--duration", 2, "--out", out)
+    summary = done["summary"]
+    header, rows = _csv_columns(out)
+    points = [n for n in header if n.endswith(".body.a") or n == "driver.a"]
+    assert points, header
+    for name in ["body.a", *points]:
+        assert set(summary[name]) == {"rms", "rms_wk", "peak", "vdv"}, name
+    for name in ["body.pitchAcc", "body.rollAcc", "front.left.wheel.a"]:
+        assert set(summary[name]) == {"rms", "peak"}, name
+    for name in ["body.a", *points, "body.pitchAcc", "body.rollAcc", "front.left.wheel.a"]:
+        column = rows[:, header.index(name)]
+        # The CSV holds each value in its shortest exact form: the numbers the summary saw.
+        assert summary[name]["rms"] == pytest.approx(np.sqrt(np.mean(column ** 2)), rel=1e-13), name
+        assert summary[name]["peak"] == pytest.approx(np.abs(column).max(), rel=1e-15), name
+    text = cli.run("simulate", "FullCar", "--duration", 2).stdout
+    assert "body.pitchAcc (rad/s2)" in text and "front.left.body.a (m/s2)" in text
+
+
+def test_a_point_on_the_body_has_the_bodys_exposure(tmp_path):
+    """A point whose geometry is the body's bounce alone is the body's acceleration: its Wk RMS
+    and VDV are the body's to the last digit (one filter each, the same samples)."""
+    text = (cli.ROOT / "crates/core/src/models/QuarterCar2DOF.toml").read_text()
+    model = tmp_path / "point.toml"
+    model.write_text(text.replace('name = "QuarterCar2DOF"', 'name = "WithPoint"')
+                     + '\n[[points]]\nname = "seat"\ngeometry = { "body.z" = 1 }\n')
+    summary = cli.json_of("simulate", "--model", model, "--duration", 3)["summary"]
+    assert summary["seat.a"] == summary["body.a"]
+
+
+def test_outputs_choose_the_csv_columns_and_every_thins_its_rows(tmp_path):
+    full, chosen = tmp_path / "full.csv", tmp_path / "chosen.csv"
+    assert cli.run("simulate", "QuarterCar2DOF", "--duration", 1, "--out", full).returncode == 0
+    done = cli.run("simulate", "QuarterCar2DOF", "--duration", 1, "--out", chosen, "--outputs", "body.a,front.left.z", "--every", 10)
+    assert done.returncode == 0, done.stderr
+    header, rows = _csv_columns(full)
+    chosen_header, chosen_rows = _csv_columns(chosen)
+    assert chosen_header == ["time", "body.a", "road.front.left.z"]
+    expected = rows[::10][:, [header.index(n) for n in chosen_header]]
+    assert np.array_equal(chosen_rows, expected)
+    done = cli.run("simulate", "QuarterCar2DOF", "--duration", 1, "--out", chosen, "--every", 0)
+    assert done.returncode != 0 and "--every 0 writes no row" in done.stderr
+
+
+def test_a_model_without_a_body_simulates(tmp_path):
+    """The figure's default outputs are those the model has: a car whose top mass is not called
+    body runs, its own bounce in the summary."""
+    text = (cli.ROOT / "crates/core/src/models/QuarterCar2DOF.toml").read_text()
+    model = tmp_path / "chassis.toml"
+    model.write_text(text.replace('name = "QuarterCar2DOF"', 'name = "Chassis"').replace('"body', '"chassis'))
+    summary = cli.json_of("simulate", "--model", model, "--duration", 1, "--plot", tmp_path / "f.svg")["summary"]
+    assert set(summary["chassis.a"]) == {"rms", "rms_wk", "peak", "vdv"} and "body.a" not in summary

@@ -191,6 +191,26 @@ pub fn corners(model: &Model) -> Result<Vec<Corner>> {
     Ok(corners)
 }
 
+/// What the controllers could not measure on this model, for a note when it is packaged: the
+/// suspensions without the body point their corner is measured at.
+pub fn unmeasured(model: &Model) -> Option<String> {
+    let missing: Vec<String> = model
+        .elements
+        .iter()
+        .filter(|e| e.kind == ElementKind::Suspension && e.kind.has_actuator())
+        .map(|e| e.name.strip_suffix("suspension").unwrap_or_default())
+        .filter(|prefix| model.output(&format!("{prefix}body.v")).is_none())
+        .map(|prefix| format!("{prefix}body"))
+        .collect();
+    (!missing.is_empty()).then(|| {
+        format!(
+            "{}: the controllers (ride --controller, compare, simulate --controller) measure each suspension <corner>suspension at a point <corner>body above it; add [[points]] named {} to control this car",
+            model.name,
+            missing.join(", ")
+        )
+    })
+}
+
 /// The model with an ideal linear law closing every corner's actuator: skyhook
 /// `F = -c_sky v_body`, groundhook `F = c_ground v_wheel`, as [`Feedback`] of the velocity the
 /// controller measures, with the gain the new parameter `controller.skyhook.damping` or

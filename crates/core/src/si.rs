@@ -33,6 +33,14 @@ pub struct BaseUnits {
     pub rad: i32,
 }
 
+/// The exponents of kg, m and s: a dimension with radians counted as 1 (a lever arm in m turns
+/// an angle into a length).
+impl From<BaseUnits> for [i32; 3] {
+    fn from(b: BaseUnits) -> [i32; 3] {
+        [b.kg, b.m, b.s]
+    }
+}
+
 impl Unit {
     pub const ALL: [Unit; 17] = [
         Unit::M,

@@ -43,7 +43,7 @@ fn run(fmu_dir: &Path, car: &Example, road: &str, duration: f64, settle: f64, se
     options.car_fmu = Some(car.packaged.fmu.clone());
     options.settle = settle;
     options.sets = sets.iter().map(|s| s.to_string()).collect();
-    options.outputs = OUTPUTS.iter().map(|s| s.to_string()).collect();
+    options.outputs = Some(OUTPUTS.iter().map(|s| s.to_string()).collect());
     completed(&car.model, &options)
 }
 

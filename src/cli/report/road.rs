@@ -32,7 +32,7 @@ fn road_run(
     let mut options = master::Options::new(road.into(), SPEED, duration, fmu_dir.to_path_buf());
     options.settle = settle;
     options.sets = sets.iter().map(|s| s.to_string()).collect();
-    options.outputs = outputs.iter().map(|s| s.to_string()).collect();
+    options.outputs = Some(outputs.iter().map(|s| s.to_string()).collect());
     completed(model, &options)
 }
 
@@ -63,7 +63,6 @@ pub fn road_section(fmu_dir: &Path, figures: &Path) -> Result<Section> {
     }
     let (settle, duration) = (30.0, 2400.0);
     let (f_min, f_max) = (SPEED * ride::ISO_8608_BAND.0, SPEED * ride::ISO_8608_BAND.1);
-    let tracks = Tracks::Isotropic { width: 1.45 };
     // The interpolation between road samples moves a mean square by at most β = (π n Δs)² at
     // the band's top; the Wk filter's interpolation of body.a samples once more.
     let beta = (PI * ride::ISO_8608_BAND.1 * ROAD_SPACING).powi(2);
@@ -73,6 +72,7 @@ pub fn road_section(fmu_dir: &Path, figures: &Path) -> Result<Section> {
         let parameters = model.defaults();
         let run = road_run(fmu_dir, &model, "iso8608:C", duration + settle, settle, &["iso8608.length=40000"], &[])?;
         let summary = run.summary_json();
+        let tracks = Tracks::Isotropic { width: model.track_width(&parameters).unwrap_or(ridefmu_core::road::DEFAULT_TRACK_WIDTH) };
         let ride = ride::Ride::new(&model, &parameters, ride::ROAD_CLASSES[2].1, SPEED, tracks, (Some(f_min), Some(f_max)))?;
         for (o, output) in model.outputs.iter().enumerate() {
             let name = output.name.as_str();
@@ -104,7 +104,7 @@ pub fn road_section(fmu_dir: &Path, figures: &Path) -> Result<Section> {
     Ok(Section {
         title: "Time and frequency domain on the road".into(),
         text: format!(
-            "Each car on the Road FMU's ISO 8608 class C road (isotropic-surface tracks 1.45 m apart, the bicycle car's \
+            "Each car on the Road FMU's ISO 8608 class C road (isotropic-surface tracks a track width apart, 1.45 m for each shipped car, the bicycle car's \
              rear axle a wheelbase behind), co-simulated at 50 km/h in steps of one road sample ({ROAD_SPACING} m), so \
              that each coupled step is exact; {duration} s after {settle} s of settling. Beside it the frequency-domain \
              RMS of ridefmu ride for the same band, {f_min:.3} to {f_max:.2} Hz (the ISO band {} to {} cycles/m at \

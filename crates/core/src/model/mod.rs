@@ -188,6 +188,9 @@ pub struct Road {
     /// Longitudinal position of the contact point ahead of the centre of gravity: a road
     /// point reaches this wheel `(foremost position - position) / speed` after the foremost.
     pub position: Expr,
+    /// Lateral position of the contact point, positive to the left of the centre of gravity,
+    /// where the model file gives one: what sets the road's track width.
+    pub lateral: Option<Expr>,
 }
 
 /// A point of a body whose displacement `g·q` is reported (with velocity and acceleration).
@@ -302,6 +305,13 @@ impl Model {
 
     pub fn output(&self, name: &str) -> Option<usize> {
         self.outputs.iter().position(|o| o.name == name)
+    }
+
+    /// The distance from the left track to the right one, where the roads have lateral
+    /// positions and there are two tracks.
+    pub fn track_width(&self, parameters: &[f64]) -> Option<f64> {
+        let lateral = |track: usize| self.roads.iter().find(|r| r.track == track)?.lateral.as_ref().map(|l| l.value(parameters));
+        Some(lateral(0)? - lateral(1)?)
     }
 
     /// Whether every element is linear (the model is then exactly as models were before

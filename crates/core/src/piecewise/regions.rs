@@ -264,6 +264,11 @@ impl Piecewise {
         for (i, s) in scale.iter().enumerate() {
             start.row_mut(i).scale_mut(1.0 / s);
         }
+        // A finite A can still give products past f64 (A², a force over a tiny mass), which the
+        // coarse test's SVD cannot take.
+        if ![&b, &outputs, &start, &balanced].iter().all(|m| m.iter().all(|x| x.is_finite())) {
+            return Err(Error::SingularSystem(format!("{} in region {region:?}", model.name)));
+        }
         let coarse = Coarse::new(&balanced, &b, &scale);
         let (start, ends) = (Panels::new(start.as_view()), Panels::new(ends.as_view()));
         Ok(System { id: 0, a: ss.a, b, outputs, switches, start, ends, nu, arguments, coarse })

@@ -13,7 +13,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use super::{Grid, Samples};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, quoted};
 
 /// A measured surface: elevations along the road (`u`) at one or more lateral positions.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,10 +30,25 @@ fn at(path: &Path, line: usize, message: impl std::fmt::Display) -> Error {
     Error::Invalid(format!("{}:{line}: {message}", path.display()))
 }
 
+/// The largest road file, in bytes: 100 km at 1 cm is about 2.5 GB in CSV, so a file this size
+/// is a long measured road, not a mistake to fill the memory with.
+pub const MAX_FILE: u64 = 1 << 30;
+/// The longest line, in bytes: a CSV row or an OpenCRG record line holds a few dozen.
+pub const MAX_LINE: usize = 10_000;
+/// The most elevations in a file, over all its long sections (10⁸: 80 MB of f64 per 10⁷).
+pub const MAX_VALUES: usize = 100_000_000;
+
 impl Measured {
     /// Reads an OpenCRG file (its first non-blank line starts with `$`) or a CSV file.
     pub fn read(path: &Path) -> Result<Measured> {
+        let size = std::fs::metadata(path).map_err(|e| Error::io(path, e))?.len();
+        if size > MAX_FILE {
+            return Err(Error::io(path, format!("{size} bytes: a road file has at most {MAX_FILE} (1 GiB)")));
+        }
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        if let Some(k) = text.split('\n').position(|l| l.len() > MAX_LINE) {
+            return Err(at(path, k + 1, format!("this line is longer than {MAX_LINE} bytes, the most a road file's line has")));
+        }
         if text.lines().find(|l| !l.trim().is_empty()).is_some_and(|l| l.starts_with('$')) { crg(path, &text) } else { csv(path, &text) }
     }
 
@@ -52,8 +67,11 @@ impl Measured {
     }
 
     /// The long section at lateral position `y`, linear between the measured ones and level
-    /// beyond the outermost.
+    /// beyond the outermost (so a single one is the whole surface).
     fn across(&self, v: &[f64], y: f64) -> Vec<f64> {
+        if v.len() == 1 {
+            return self.sections[0].clone();
+        }
         let k = v.partition_point(|&x| x <= y).clamp(1, v.len() - 1);
         let w = ((y - v[k - 1]) / (v[k] - v[k - 1])).clamp(0.0, 1.0);
         self.sections[k - 1].iter().zip(&self.sections[k]).map(|(a, b)| a + w * (b - a)).collect()
@@ -97,10 +115,13 @@ fn csv(path: &Path, text: &str) -> Result<Measured> {
             return Err(at(path, line, format!("{} columns: expected distance,left or distance,left,right", record.len())));
         }
         if let Some(bad) = numbers.iter().position(Option::is_none) {
-            return Err(at(path, line, format!("{:?} is not a finite number (column {})", &record[bad], bad + 1)));
+            return Err(at(path, line, format!("{} is not a finite number (column {})", quoted(&record[bad]), bad + 1)));
         }
         if !right.is_empty() && record.len() == 2 || right.is_empty() && record.len() == 3 && !left.is_empty() {
             return Err(at(path, line, "every row must have the same columns (a right track on all of them or on none)"));
+        }
+        if (distances.len() + 1) * record.len().saturating_sub(1) > MAX_VALUES {
+            return Err(at(path, line, format!("more than {MAX_VALUES} elevations: a road file has at most {MAX_VALUES}")));
         }
         distances.push(numbers[0].expect("checked"));
         left.push(numbers[1].expect("checked"));
@@ -201,13 +222,13 @@ fn header(path: &Path, lines: &[&str]) -> Result<(Header, Option<usize>)> {
 /// A `KEY = VALUE` line of `$ROAD_CRG`.
 fn road_value(path: &Path, line: usize, content: &str) -> Result<(String, f64, usize)> {
     let (key, value) =
-        content.split_once('=').ok_or_else(|| at(path, line, format!("expected KEY = VALUE in $ROAD_CRG, found {content:?}")))?;
+        content.split_once('=').ok_or_else(|| at(path, line, format!("expected KEY = VALUE in $ROAD_CRG, found {}", quoted(content))))?;
     let value: f64 = value
         .trim()
         .parse()
         .ok()
         .filter(|v: &f64| v.is_finite())
-        .ok_or_else(|| at(path, line, format!("{:?} is not a finite number", value.trim())))?;
+        .ok_or_else(|| at(path, line, format!("{} is not a finite number", quoted(value.trim()))))?;
     Ok((key.trim().to_ascii_uppercase(), value, line))
 }
 
@@ -237,10 +258,13 @@ fn records(path: &Path, lines: &[&str], data_start: usize, layout: DataLayout, f
                 at(
                     path,
                     line,
-                    format!("{:?} is not a finite elevation (missing values are not filled here: complete the file)", field.trim()),
+                    format!("{} is not a finite elevation (missing values are not filled here: complete the file)", quoted(field.trim())),
                 )
             })?;
             pending.push(v);
+            if (records.len() + 1) * fields > MAX_VALUES {
+                return Err(at(path, line, format!("more than {MAX_VALUES} values: a road file has at most {MAX_VALUES}")));
+            }
             if pending.len() == fields {
                 records.push((std::mem::take(&mut pending), record_line));
                 if long {
@@ -288,7 +312,7 @@ impl Header {
             return Err(at(
                 path,
                 line,
-                format!("expected #:LAYOUT, D:channel,unit or U:channel,unit,start,increment in $KD_Definition, found {content:?}"),
+                format!("expected #:LAYOUT, D:channel,unit or U:channel,unit,start,increment in $KD_Definition, found {}", quoted(content)),
             ));
         }
         Ok(())
@@ -360,12 +384,12 @@ impl Header {
 /// records: `reference line u,m,START,INCREMENT`.
 fn uniform(path: &Path, line: usize, definition: &str) -> Result<Grid> {
     let fields: Vec<&str> = definition.split(',').map(str::trim).collect();
-    let number = |k: usize| fields.get(k).and_then(|f| f.parse::<f64>().ok());
+    let number = |k: usize| fields.get(k).and_then(|f| f.parse::<f64>().ok()).filter(|v| v.is_finite());
     match (fields.first().map(|f| f.to_ascii_lowercase()), fields.get(1), number(2), number(3)) {
         (Some(name), Some(&"m"), Some(start), Some(spacing)) if name == "reference line u" && spacing > 0.0 => {
             Ok(Grid::Uniform { start, spacing })
         }
-        _ => Err(at(path, line, format!("expected U:reference line u,m,START,INCREMENT (increment > 0), found {definition:?}"))),
+        _ => Err(at(path, line, format!("expected U:reference line u,m,START,INCREMENT (increment > 0), found {}", quoted(definition)))),
     }
 }
 
@@ -373,13 +397,17 @@ fn uniform(path: &Path, line: usize, definition: &str) -> Result<Grid> {
 /// `long section 3,m`.
 fn channel(path: &Path, line: usize, definition: &str) -> Result<Channel> {
     let (name, unit) =
-        definition.rsplit_once(',').ok_or_else(|| at(path, line, format!("channel {definition:?} has no unit (NAME,UNIT)")))?;
+        definition.rsplit_once(',').ok_or_else(|| at(path, line, format!("channel {} has no unit (NAME,UNIT)", quoted(definition))))?;
     let (name, unit) = (name.trim().to_ascii_lowercase(), unit.trim());
     if name.starts_with("reference line") && name != "reference line u" {
-        return Err(at(path, line, format!("channel {name:?}: only a straight reference line is supported (no phi, x or y channels)")));
+        return Err(at(
+            path,
+            line,
+            format!("channel {}: only a straight reference line is supported (no phi, x or y channels)", quoted(&name)),
+        ));
     }
     if unit != "m" {
-        return Err(at(path, line, format!("channel {name:?} is in {unit:?}: lengths must be in m")));
+        return Err(at(path, line, format!("channel {} is in {}: lengths must be in m", quoted(&name), quoted(unit))));
     }
     if name == "reference line u" {
         return Ok(Channel::Distance);
@@ -390,15 +418,17 @@ fn channel(path: &Path, line: usize, definition: &str) -> Result<Channel> {
             let v = position.trim().trim_start_matches('=').trim();
             return v
                 .parse()
+                .ok()
+                .filter(|v: &f64| v.is_finite())
                 .map(|v| Channel::Section(SectionAt::Position(v)))
-                .map_err(|_| at(path, line, format!("{v:?} is not a lateral position")));
+                .ok_or_else(|| at(path, line, format!("{} is not a lateral position", quoted(v))));
         }
         return rest
             .parse()
             .map(|n| Channel::Section(SectionAt::Number(n)))
-            .map_err(|_| at(path, line, format!("{rest:?} is not a long section number")));
+            .map_err(|_| at(path, line, format!("{} is not a long section number", quoted(rest))));
     }
-    Err(at(path, line, format!("unknown channel {name:?}")))
+    Err(at(path, line, format!("unknown channel {}", quoted(&name))))
 }
 
 #[cfg(test)]
@@ -411,6 +441,14 @@ mod tests {
         let result = Measured::read(&path);
         std::fs::remove_file(&path).unwrap();
         result.map_err(|e| Error::Invalid(e.to_string().replace(&path.display().to_string(), name)))
+    }
+
+    #[test]
+    fn a_single_long_section_is_the_whole_surface() {
+        let text =
+            "$ROAD_CRG\nREFERENCE_LINE_INCREMENT = 1.0\n$\n$KD_Definition\n#:LDFI\nD:long section at v = 0.3,m\n$\n$$$$\n0.01\n0.02\n";
+        let (left, right) = read("one.crg", text).unwrap().profiles(1.5);
+        assert_eq!((left.values.clone(), right.values.clone()), (vec![0.01, 0.02], vec![0.01, 0.02]));
     }
 
     #[test]

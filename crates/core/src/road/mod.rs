@@ -15,6 +15,10 @@ pub mod measured;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
+/// The distance between a car's left and right tracks where its model gives none, m: the Road
+/// unit's default `track`.
+pub const DEFAULT_TRACK_WIDTH: f64 = 1.45;
+
 /// A wheel track: the left one, or the right one `track` to its right.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Side {

@@ -9,7 +9,7 @@ use super::{
     fmi2CallbackFunctions, fmi2CoSimulation, fmi2Error, fmi2Fatal, fmi2Integer, fmi2ModelExchange, fmi2OK, fmi2Type, fmi2ValueReference,
 };
 use crate::fmu::access::{Access, Settable};
-use crate::fmu::logger::{ALL_CATEGORIES, Category};
+use crate::fmu::logger::{Category, DEFAULT_CATEGORIES};
 use crate::fmu::{Causality, RESOURCE_FILE, Role, Slot, Table, Type, Variability, resources};
 use crate::instance::{self, Policy};
 use ridefmu_core::error::Result;
@@ -106,7 +106,7 @@ impl Instance {
         let silent = |reason: &str| Refusal { reason: format!("fmi2Instantiate: {reason}"), logger: None };
         let functions = functions.ok_or_else(|| silent("the callback functions pointer is NULL"))?;
         let callback = functions.logger.ok_or_else(|| silent("the callback functions have no logger"))?;
-        let enabled = if logging_on { ALL_CATEGORIES } else { 0 };
+        let enabled = if logging_on { DEFAULT_CATEGORIES } else { 0 };
         let logger = Logger::new(Fmi2Sink::new(callback, functions.componentEnvironment, name.unwrap_or("")), enabled);
         let refusal = |reason: String| Refusal { reason: format!("fmi2Instantiate: {reason}"), logger: Some(logger.clone()) };
         if name.is_none_or(str::is_empty) {

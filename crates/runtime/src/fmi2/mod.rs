@@ -117,6 +117,6 @@ pub const LOG_CATEGORIES: [(&str, &str); 5] = [
     ("logStatusWarning", "Calls that return fmi2Warning"),
     ("logStatusError", "Calls that return fmi2Error: what was wrong (always logged)"),
     ("logStatusFatal", "Calls that return fmi2Fatal (always logged)"),
-    ("logCalls", "Every FMI call with its arguments"),
+    ("logCalls", "Every FMI call with its arguments (only when named: logging on alone leaves it off)"),
     ("logAll", "All of the above"),
 ];

@@ -8,7 +8,7 @@ use super::logger::{Callback, Fmi3Sink, Logger};
 use super::sequence::{Allowed, State};
 use super::{TIME, TYPE_NAMES, fmi3Error, fmi3Fatal, fmi3InstanceEnvironment, fmi3OK, fmi3ValueReference};
 use crate::fmu::access::{Access, Settable};
-use crate::fmu::logger::{ALL_CATEGORIES, Category, Sink, c_text};
+use crate::fmu::logger::{Category, DEFAULT_CATEGORIES, Sink, c_text};
 use crate::fmu::{Causality, Interface, RESOURCE_FILE, Role, Slot, Table, Type, Variability, resources};
 use crate::instance::{self, Policy};
 use ridefmu_core::error::Result;
@@ -162,7 +162,7 @@ impl Instance {
                 (Interface::CoSimulation, intermediate)
             }
         };
-        let enabled = if logging_on { ALL_CATEGORIES } else { 0 };
+        let enabled = if logging_on { DEFAULT_CATEGORIES } else { 0 };
         let logger = Logger::new(Fmi3Sink::new(log_message, environment), enabled);
         Ok(Instance::new(interface, logger, access, Fmi3 { intermediate, step: None }))
     }

@@ -83,7 +83,7 @@ pub const LOG_CATEGORIES: [(&str, &str); 5] = [
     ("logStatusWarning", "Calls that return fmi3Warning"),
     ("logStatusError", "Calls that return fmi3Error: what was wrong"),
     ("logStatusFatal", "Calls that return fmi3Fatal"),
-    ("logCalls", "Every FMI call with its arguments"),
+    ("logCalls", "Every FMI call with its arguments (only when named: logging on alone leaves it off)"),
     ("logAll", "All of the above"),
 ];
 

@@ -13,6 +13,11 @@ pub enum Category {
 }
 
 pub const ALL_CATEGORIES: u8 = 0b1111;
+/// What logging on switches on when no category is named (`loggingOn` at instantiation, an
+/// empty category list): everything but the call log, a line per call, which an importer that
+/// turns logging on for its warnings (libcosim does) would drown in. It is asked for by name,
+/// `logCalls` or `logAll`.
+pub const DEFAULT_CATEGORIES: u8 = ALL_CATEGORIES & !(1 << Category::Calls as u8);
 
 /// The importer's callback of one FMI version.
 pub trait Sink {
@@ -52,10 +57,11 @@ impl<S: Sink> Logger<S> {
         self.sink.send(status, &c_text(S::CATEGORIES[category as usize].0), message);
     }
 
-    /// The categories a `SetDebugLogging` call names, as bits; none named means all.
+    /// The categories a `SetDebugLogging` call names, as bits; none named means
+    /// [`DEFAULT_CATEGORIES`].
     pub fn categories(names: &[Option<&str>]) -> Result<u8, String> {
         if names.is_empty() {
-            return Ok(ALL_CATEGORIES);
+            return Ok(DEFAULT_CATEGORIES);
         }
         let mut bits = 0;
         for category in names {

@@ -233,10 +233,30 @@ pub struct Table {
     pub guid: String,
 }
 
+/// The GUID of an FMU whose resource file is `resource` and whose whole content `text` states:
+/// a UUID (version 8, RFC 9562) whose first half digests the resource file alone, so that an
+/// instance checks the file it is handed against its importer's GUID before reading it as a
+/// model, and whose second half digests everything. Each digest is a name-based (SHA-1) UUID's
+/// first 8 bytes.
+pub fn guid(resource: &[u8], text: &str) -> String {
+    let digest = |bytes: &[u8]| uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, bytes).into_bytes();
+    let mut bytes = digest(resource);
+    bytes[8..].copy_from_slice(&digest(text.as_bytes())[..8]);
+    format!("{{{}}}", uuid::Uuid::new_v8(bytes))
+}
+
+/// Whether `guid` is one [`guid`] made for a resource file of these bytes: its first half
+/// (the 8 bytes v8 leaves the resource digest, less the 4 version bits).
+pub fn guid_fits_resource(guid: &str, resource: &[u8]) -> bool {
+    let first_half =
+        |g: &str| uuid::Uuid::parse_str(g.trim_start_matches('{').trim_end_matches('}')).ok().map(|u| u.into_bytes()[..8].to_vec());
+    first_half(guid).is_some_and(|given| Some(given) == first_half(&self::guid(resource, "")))
+}
+
 impl Table {
-    /// Completes a table from its variables: slots, lookups and the GUID, a name-based UUID of
-    /// every variable's name, value reference, causality, variability, initial, unit and start,
-    /// and of the resource file, so that it changes exactly when the FMU's content does.
+    /// Completes a table from its variables: slots, lookups and the [`guid`] of every
+    /// variable's name, value reference, causality, variability, initial, unit and start, and of
+    /// the resource file, so that it changes exactly when the FMU's content does.
     pub fn new(name: String, description: String, variables: Vec<Variable>, capabilities: Capabilities, resource: String) -> Table {
         let slots: Vec<Slot> =
             variables.iter().map(|v| Slot { ty: v.ty, role: v.role, causality: v.causality, variability: v.variability }).collect();
@@ -263,7 +283,7 @@ impl Table {
         }
         text += "\nresource|";
         text += &resource;
-        let guid = format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, text.as_bytes()));
+        let guid = guid(resource.as_bytes(), &text);
         Table { name, description, variables, slots, states, output_of, input_of, capabilities, resource, guid }
     }
 

@@ -70,7 +70,7 @@ const REALS: [RealParameter; 13] = [
         Bound::NonNegative,
         "Distance from the front to the rear axle: the rear wheels see the front's profile that much later",
     ),
-    ("track", SiUnit::M, 1.45, Bound::Positive, "Distance from the left to the right wheel track"),
+    ("track", SiUnit::M, ridefmu_core::road::DEFAULT_TRACK_WIDTH, Bound::Positive, "Distance from the left to the right wheel track"),
     ("harmonic.amplitude", SiUnit::M, 0.01, Bound::Finite, "Amplitude of the harmonic profile (profile = 1)"),
     ("harmonic.wavelength", SiUnit::M, 6.0, Bound::Positive, "Wavelength of the harmonic profile"),
     ("iso8608.Gd0", SiUnit::M3, 0.0, Bound::NonNegative, "Gd(n0) of the ISO 8608 road at n0 = 0.1 cycles/m; > 0 overrides the class"),

@@ -7,7 +7,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::{Builder, GeometryEntry, Parameters, Scope, label_of, list};
-use crate::error::Result;
+use crate::error::{Result, quoted};
 use crate::model::characteristic::{Acting, Characteristic};
 use crate::model::{Bound, Element, ElementKind, Parameter, Road};
 use crate::si::Unit;
@@ -84,7 +84,7 @@ impl Builder<'_> {
             other => {
                 return self.error(
                     e.kind.span(),
-                    format!("element kind {other:?} is unknown: use suspension, tire, anti-roll, spring or bumpstop"),
+                    format!("element kind {} is unknown: use suspension, tire, anti-roll, spring or bumpstop", quoted(other)),
                 );
             }
         };
@@ -217,6 +217,16 @@ impl Builder<'_> {
             }
         };
         let (x, f) = (numbers(argument)?, numbers("force")?);
+        if x.len() > super::limits::MAX_TABLE_POINTS {
+            return self.error(
+                at,
+                format!(
+                    "{prefix}: {} points: a table has at most {} (each is an event of the stepping)",
+                    x.len(),
+                    super::limits::MAX_TABLE_POINTS
+                ),
+            );
+        }
         if x.len() != f.len() || x.len() < 2 {
             return self.error(at, format!("{prefix}: {} {argument}s and {} forces: give as many of each, at least two", x.len(), f.len()));
         }
@@ -289,7 +299,7 @@ impl Builder<'_> {
                     } else {
                         format!("roads: {}", list(roads.iter().map(|r| &r.name)))
                     };
-                    return self.error(link.span(), format!("road {:?} is not defined ({known})", link.get_ref()));
+                    return self.error(link.span(), format!("road {} is not defined ({known})", quoted(link.get_ref())));
                 }
             },
             None if kind == ElementKind::Tire => {
@@ -297,7 +307,16 @@ impl Builder<'_> {
             }
             None => None,
         };
-        Ok(Element { name, label, kind, geometry: self.geometry(&e.geometry, scope)?, road, stiffness, damping, liftoff })
+        Ok(Element {
+            name,
+            label,
+            kind,
+            geometry: self.geometry(&e.geometry, scope, kind == ElementKind::AntiRoll)?,
+            road,
+            stiffness,
+            damping,
+            liftoff,
+        })
     }
 
     /// Whether the entry asks for lift-off, checked: only a tire can lose contact, and a static

@@ -9,9 +9,13 @@ use serde::Deserialize;
 use toml::Spanned;
 
 mod elements;
+mod expressions;
+mod limits;
+mod roads;
+pub use limits::{MAX_COORDINATES, MAX_ENTRIES, MAX_FILE, MAX_LINE, MAX_TABLE_POINTS, read};
 
-use super::{Bound, Coordinate, Element, Expr, Geometry, InputKind, Model, Motion, Parameter, Point, Quantity, Road};
-use crate::error::{Diagnostic, Error, Result};
+use super::{Bound, Coordinate, Element, InputKind, Model, Motion, Parameter, Point, Quantity, Road};
+use crate::error::{Diagnostic, Error, Result, quoted};
 use crate::si::Unit;
 use elements::ElementEntry;
 
@@ -73,6 +77,7 @@ struct RoadEntry {
     name: Spanned<String>,
     label: Option<String>,
     position: Option<Spanned<Coefficient>>,
+    lateral: Option<Spanned<Coefficient>>,
     #[serde(default)]
     track: String,
 }
@@ -132,7 +137,9 @@ pub struct Loaded {
 /// Reads a model file. `file` names it in messages.
 pub fn parse(file: &str, text: &str) -> Result<Loaded> {
     let builder = Builder { file, text };
+    builder.check_text()?;
     let parsed: File = toml::from_str(text).map_err(|e| builder.fail(e.span(), e.message().trim_end()))?;
+    builder.check_sizes(&parsed)?;
     builder.build(parsed)
 }
 
@@ -167,7 +174,9 @@ type Liftoffs = Vec<Option<(usize, bool)>>;
 /// What geometry coefficients and road positions may refer to.
 struct Scope {
     parameters: Vec<String>,
+    units: Vec<Unit>,
     coordinates: Vec<String>,
+    motions: Vec<Motion>,
 }
 
 /// First name parts the FMU's generated variables use.
@@ -188,9 +197,17 @@ fn label_of(name: &str) -> String {
     name.replace('.', " ")
 }
 
+/// Names for a message: the first [`LISTED`], and how many more.
 fn list(names: impl IntoIterator<Item = impl AsRef<str>>) -> String {
-    names.into_iter().map(|n| n.as_ref().to_string()).collect::<Vec<_>>().join(", ")
+    let names: Vec<String> = names.into_iter().map(|n| n.as_ref().to_string()).collect();
+    match names.len().checked_sub(LISTED) {
+        Some(more) if more > 0 => format!("{} and {more} more", names[..LISTED].join(", ")),
+        _ => names.join(", "),
+    }
 }
+
+/// The most names [`list`] shows: a message with a large model's every parameter is unread.
+const LISTED: usize = 30;
 
 impl Builder<'_> {
     fn fail(&self, span: Option<Range<usize>>, message: impl Into<String>) -> Error {
@@ -206,7 +223,16 @@ impl Builder<'_> {
         if RESERVED.contains(&first) {
             return self.error(
                 name.span(),
-                format!("{what} {:?}: names starting with {first}. are the FMU's own (start values, modal results)", name.get_ref()),
+                format!("{what} {}: names starting with {first}. are the FMU's own (start values, modal results)", quoted(name.get_ref())),
+            );
+        }
+        if first == crate::analysis::ride::DRIVER {
+            return self.error(
+                name.span(),
+                format!(
+                    "{what} {}: driver is the point ride and sweep put at the driver's seat (--seat X,Y on the body): name this one otherwise, e.g. seat",
+                    quoted(name.get_ref())
+                ),
             );
         }
         if is_structured_name(name.get_ref()) {
@@ -215,8 +241,8 @@ impl Builder<'_> {
             self.error(
                 name.span(),
                 format!(
-                    "{what} {:?} is not a valid variable name: use identifiers (letters, digits, _) joined by dots, e.g. front.left.wheel",
-                    name.get_ref()
+                    "{what} {} is not a valid variable name: use identifiers (letters, digits, _) joined by dots, e.g. front.left.wheel",
+                    quoted(name.get_ref())
                 ),
             )
         }
@@ -264,9 +290,12 @@ impl Builder<'_> {
         let (gravity, liftoffs) = self.liftoff_parameters(&file, &mut parameters)?;
         let scope = Scope {
             parameters: parameters.list.iter().map(|p| p.name.clone()).collect(),
+            units: parameters.list.iter().map(|p| p.unit).collect(),
             coordinates: coordinates.iter().map(|c| c.names()[0].clone()).collect(),
+            motions: coordinates.iter().map(|c| c.motion).collect(),
         };
-        let roads = self.roads(&file, &scope)?;
+        let defaults: Vec<f64> = parameters.list.iter().map(|p| p.default).collect();
+        let roads = self.roads(&file, &scope, &defaults)?;
         let elements = file
             .elements
             .iter()
@@ -305,7 +334,13 @@ impl Builder<'_> {
     fn check_header(&self, file: &File) -> Result<()> {
         let name = file.name.get_ref();
         if !is_identifier(name) {
-            return self.error(file.name.span(), format!("model name {name:?} must be an identifier (letters, digits, _; not starting with a digit): it names the FMU and its binary"));
+            return self.error(
+                file.name.span(),
+                format!(
+                    "model name {} must be an identifier (letters, digits, _; not starting with a digit): it names the FMU and its binary",
+                    quoted(name)
+                ),
+            );
         }
         if file.coordinates.is_empty() {
             return self.error(file.name.span(), "the model has no [[coordinates]]: give at least one body motion");
@@ -320,7 +355,7 @@ impl Builder<'_> {
             "bounce" => Motion::Bounce,
             "pitch" => Motion::Pitch,
             "roll" => Motion::Roll,
-            other => return self.error(c.motion.span(), format!("motion {other:?} is unknown: use bounce, pitch or roll")),
+            other => return self.error(c.motion.span(), format!("motion {} is unknown: use bounce, pitch or roll", quoted(other))),
         };
         let label = c.label.clone().unwrap_or_else(|| label_of(&body));
         let inertia = c.inertia.get_ref();
@@ -364,7 +399,7 @@ impl Builder<'_> {
         let unit = Unit::from_name(p.unit.get_ref()).ok_or_else(|| {
             self.fail(
                 Some(p.unit.span()),
-                format!("unit {:?} is unknown (known: {})", p.unit.get_ref(), list(Unit::ALL.iter().map(|u| u.name()))),
+                format!("unit {} is unknown (known: {})", quoted(p.unit.get_ref()), list(Unit::ALL.iter().map(|u| u.name()))),
             )
         })?;
         let bound = match p.bound.as_ref().map(|b| b.get_ref().as_str()) {
@@ -374,7 +409,7 @@ impl Builder<'_> {
             Some(other) => {
                 return self.error(
                     p.bound.as_ref().expect("some").span(),
-                    format!("bound {other:?} is unknown: use positive, nonnegative or finite"),
+                    format!("bound {} is unknown: use positive, nonnegative or finite", quoted(other)),
                 );
             }
         };
@@ -413,63 +448,6 @@ impl Builder<'_> {
             beta_span,
         );
         Ok((alpha, beta))
-    }
-
-    /// A geometry coefficient or road position as an expression over the parameters.
-    fn expression(&self, c: &Spanned<Coefficient>, scope: &Scope) -> Result<Expr> {
-        let names = &scope.parameters;
-        match c.get_ref() {
-            Coefficient::Number(x) if x.is_finite() => Ok(Expr::Number(*x)),
-            Coefficient::Number(x) => self.error(c.span(), format!("{x} is not a finite number")),
-            Coefficient::Text(t) => {
-                // The span of a string value includes its opening quote.
-                let offset = c.span().start + 1;
-                Expr::parse(t, &|n| names.iter().position(|k| k == n), &|n| {
-                    format!("unknown parameter {n:?} (parameters: {})", list(names))
-                })
-                .map_err(|e| self.fail(Some(offset + e.span.start..offset + e.span.end), e.message))
-            }
-        }
-    }
-
-    /// A geometry table: coefficients by coordinate, in the coordinates' order.
-    fn geometry(&self, g: &GeometryEntry, scope: &Scope) -> Result<Geometry> {
-        let coordinate_names = &scope.coordinates;
-        if g.get_ref().is_empty() {
-            return self.error(g.span(), "the geometry is empty: give the coefficient of at least one coordinate");
-        }
-        let mut entries = Vec::new();
-        for (key, coefficient) in g.get_ref() {
-            let Some(i) = coordinate_names.iter().position(|n| n == key.get_ref()) else {
-                return self.error(
-                    key.span(),
-                    format!("{:?} is not a coordinate of this model (coordinates: {})", key.get_ref(), list(coordinate_names)),
-                );
-            };
-            entries.push((i, self.expression(coefficient, scope)?));
-        }
-        entries.sort_by_key(|(i, _)| *i);
-        Ok(entries)
-    }
-
-    /// The `[[roads]]`, numbering their tracks in order of appearance.
-    fn roads(&self, file: &File, scope: &Scope) -> Result<Vec<Road>> {
-        let mut tracks: Vec<String> = Vec::new();
-        let mut roads = Vec::new();
-        for r in &file.roads {
-            let name = self.name(&r.name, "road")?;
-            let track = tracks.iter().position(|t| *t == r.track).unwrap_or_else(|| {
-                tracks.push(r.track.clone());
-                tracks.len() - 1
-            });
-            let position = match &r.position {
-                Some(p) => self.expression(p, scope)?,
-                None => Expr::Number(0.0),
-            };
-            let label = r.label.clone().unwrap_or_else(|| label_of(&name));
-            roads.push(Road { name, label, track, position });
-        }
-        Ok(roads)
     }
 
     /// `gravity` and the static loads of the tires that can lift off, added to `parameters`
@@ -590,7 +568,7 @@ impl Builder<'_> {
     fn point(&self, p: &PointEntry, scope: &Scope) -> Result<Point> {
         let name = self.name(&p.name, "point")?;
         let label = p.label.clone().unwrap_or_else(|| label_of(&name));
-        Ok(Point { name, label, geometry: self.geometry(&p.geometry, scope)? })
+        Ok(Point { name, label, geometry: self.geometry(&p.geometry, scope, false)? })
     }
 
     /// Every variable name the model will have is unique (the FMU's own names included).
@@ -676,13 +654,10 @@ impl Builder<'_> {
         }
         let modes = crate::assembly::Modes::new(&crate::assembly::Mechanics::assemble(model, &parameters));
         let rigid = (0..model.dof()).filter(|&r| modes.is_rigid(r)).count();
-        Ok(if rigid > 0 {
-            vec![format!(
-                "{}: {rigid} rigid-body mode(s) at the defaults (no stiffness holds them): free vibration and exact stepping work; random and ride report the displacements they set free as unbounded",
-                model.name
-            )]
-        } else {
-            Vec::new()
-        })
+        let rigid = (rigid > 0).then(|| format!(
+            "{}: {rigid} rigid-body mode(s) at the defaults (no stiffness holds them): free vibration and exact stepping work; random and ride report the displacements they set free as unbounded",
+            model.name
+        ));
+        Ok(rigid.into_iter().chain(crate::control::unmeasured(model)).collect())
     }
 }
