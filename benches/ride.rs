@@ -1,5 +1,5 @@
 //! `cargo bench --bench ride`: `ride` under white road velocity by the exact covariance
-//! (wheelbase delays included) against the same ride by quadrature, per model and tracks
+//! (wheelbase delays included; isotropic tracks' cross terms by quadrature) against the same ride by quadrature, per model and tracks
 //! (time per full set of metrics, and the largest disagreement beside the two error
 //! estimates).
 
@@ -34,6 +34,8 @@ fn main() {
         ("BicycleCar", Tracks::Independent),
         ("FullCar", Tracks::Independent),
         ("FullCar", Tracks::Identical),
+        ("HalfCar", Tracks::Isotropic { width: 1.45 }),
+        ("FullCar", Tracks::Isotropic { width: 1.45 }),
     ];
     for (name, tracks) in cases {
         let model = &ride::with_driver(&models::load(name).unwrap(), 0.4, 0.35).unwrap();
@@ -51,7 +53,11 @@ fn main() {
                 }
             }
         }
-        let tracks = format!("{tracks:?}");
+        let tracks = match tracks {
+            Tracks::Independent => "independent",
+            Tracks::Identical => "identical",
+            Tracks::Isotropic { .. } => "isotropic",
+        };
         println!(
             "{name:<16} {tracks:<12} {exact:>12.3e} {quadrature:>12.3e} {:>8.0}x {worst:>12.2e} {estimate:>12.2e}",
             quadrature / exact

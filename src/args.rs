@@ -37,7 +37,16 @@ pub fn model(name: Option<&str>, file: Option<&Path>) -> Result<Chosen> {
 fn from_file(path: &Path) -> Result<Chosen> {
     let text = ridefmu_core::model::file::read(path)?;
     let definition = Definition::from_resource(&path.display().to_string(), &text)?;
-    let model = definition.model().expect("model files are cars").clone();
+    let model = definition
+        .model()
+        .ok_or_else(|| {
+            Error::Invalid(format!(
+                "{}: names the unit {1}, which ridefmu ships as it is (`ridefmu describe {1}`); a model file describes a car (coordinates, elements, roads)",
+                path.display(),
+                definition.name()
+            ))
+        })?
+        .clone();
     Ok(Chosen { model, definition, file: Some(path.to_path_buf()) })
 }
 
@@ -116,7 +125,9 @@ pub fn speed(text: &str) -> Result<f64> {
     let (number, factor) = units.iter().find_map(|(unit, f)| t.strip_suffix(unit).map(|n| (n, *f))).unwrap_or((t.as_str(), 1.0));
     let what = "a speed is a positive number in m/s, or with its unit: 13.9, 13.9m/s, 50km/h or 31mph";
     match number.parse::<f64>() {
-        Ok(v) if v.is_finite() && v > 0.0 => Ok(v * factor),
+        // Beyond these the road's spectrum and delays leave double precision's range.
+        Ok(v) if v.is_finite() && (1e-3..=1e3).contains(&(v * factor)) => Ok(v * factor),
+        Ok(v) if v > 0.0 => Err(Error::Invalid(format!("--speed {text}: a road vehicle's speed is between 1e-3 and 1e3 m/s"))),
         Ok(v) if v <= 0.0 => Err(Error::Invalid(format!("--speed {text}: the car drives forward along the road, so {what}"))),
         _ => Err(Error::Invalid(format!("--speed {text:?}: {what}"))),
     }

@@ -32,8 +32,8 @@ pub struct Binary {
 pub fn package(definition: &Definition, edition: Edition, binaries: Vec<Binary>, out: &Path) -> Result<PathBuf> {
     let name = definition.name();
     let description = match edition {
-        Edition::Fmi2 => fmi2::description::model_description(definition),
-        Edition::Fmi3 => fmi3::description::model_description(definition),
+        Edition::Fmi2 => fmi2::description::model_description(definition)?,
+        Edition::Fmi3 => fmi3::description::model_description(definition)?,
     };
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![("modelDescription.xml".into(), description.into_bytes(), 0o644)];
     for b in binaries {

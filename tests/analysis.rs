@@ -135,7 +135,8 @@ fn outputs_that_follow_a_road_of_waviness_two_have_no_rms() {
 
 /// Under white road velocity every car on independent or identical tracks is a finite system
 /// driven by white noise and its delayed copies (the bicycle and full cars' rear wheels), and
-/// `ride` takes its exact covariance, Wk's states appended. (The full car is checked against
+/// `ride` takes its exact covariance, Wk's states appended; on isotropic tracks, each track's,
+/// their cross terms by quadrature. (The full car is checked against
 /// scipy's integral of its cross spectra in tests/python/test_full_car.py instead: there the
 /// quadrature misses its own estimate, by 2.5e-8 against 2.6e-9 on a suspension's warp, where
 /// the closed form and scipy agree to 1e-15.) The same ride by quadrature must agree with it
@@ -154,6 +155,7 @@ fn the_exact_covariance_agrees_with_quadrature() {
         ("QuarterCar2DOF", Tracks::Independent),
         ("HalfCar", Tracks::Independent),
         ("HalfCar", Tracks::Identical),
+        ("HalfCar", Tracks::Isotropic { width: 1.45 }),
         ("BicycleCar", Tracks::Independent),
     ] {
         let model = &ride::with_driver(&models::load(name).unwrap(), 0.4, 0.35).unwrap();
@@ -180,8 +182,10 @@ fn the_exact_covariance_agrees_with_quadrature() {
             }
         }
     }
-    // A band, or tracks partly coherent, leave the quadrature.
+    // A band leaves the quadrature; tracks partly coherent the cross terms to it.
     let method = |m: &Model, tracks, band| Ride::new(m, &m.defaults(), 256e-6, 20.0, tracks, band).unwrap().method();
     assert!(method(&models::load("QuarterCar2DOF").unwrap(), Tracks::Independent, (None, Some(40.0))).starts_with("adaptive"));
-    assert!(method(&models::load("FullCar").unwrap(), Tracks::Isotropic { width: 1.45 }, (None, None)).starts_with("adaptive"));
+    let full = &models::load("FullCar").unwrap();
+    assert!(method(full, Tracks::Isotropic { width: 1.45 }, (None, None)).contains("the isotropic tracks' cross terms by adaptive"));
+    assert!(method(full, Tracks::Isotropic { width: 1.45 }, (None, Some(40.0))).starts_with("adaptive"));
 }

@@ -155,3 +155,94 @@ fn the_equivalent_linearization_rides_as_a_long_simulation() {
     }
     std::fs::remove_dir_all(&here).unwrap();
 }
+
+/// What a user's mistake or an extreme value once panicked on (a panic is exit status 101)
+/// ends in a refusal that names it: a model file of another unit, a car without roads or
+/// without `body.a`, a model that overflows at the values packaging probes it at, a sweep too
+/// large to hold, a speed out of range, a step or a road that overflows, an FMU folder with
+/// another car under the model's name. A point of 1e305 × the body's bounce once hung the
+/// balancing; it must end.
+#[test]
+fn mistakes_and_extreme_values_are_refused_by_name() {
+    let here = std::env::temp_dir().join(format!("ridefmu-mistakes-{}", std::process::id()));
+    std::fs::create_dir_all(&here).unwrap();
+    let quarter = include_str!("../crates/core/src/models/QuarterCar2DOF.toml");
+    let files = [
+        ("road.toml", "unit = \"Road\"\n".to_string()),
+        ("noroad.toml", "name = \"NoRoad\"\n[[coordinates]]\nbody = \"body\"\nmotion = \"bounce\"\ninertia = { default = 100 }\n[[elements]]\nname = \"suspension\"\nkind = \"suspension\"\ngeometry = { \"body.z\" = 1 }\nstiffness = 10000\ndamping = 100\n".to_string()),
+        ("nobody.toml", quarter.replace("body = \"body\"", "body = \"chassis\"").replace("\"body.z\"", "\"chassis.z\"")),
+        ("blowup.toml", format!("{quarter}\n[[parameters]]\nname = \"x\"\ndefault = 0.01\nunit = \"1\"\n\n[[points]]\nname = \"seat\"\ngeometry = {{ \"body.z\" = \"1e307 * {}\" }}\n", vec!["x"; 40].join("*"))),
+        ("bigseat.toml", format!("{}\n[[points]]\nname = \"seat\"\ngeometry = {{ \"body.z\" = 1e305 }}\n", include_str!("../crates/core/src/models/BicycleCar.toml").replace("name = \"BicycleCar\"", "name = \"BigSeat\""))),
+        ("high.csv", "0,1e305\n1000,1e305\n".to_string()),
+    ];
+    for (name, text) in &files {
+        std::fs::write(here.join(name), text).unwrap();
+    }
+    let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_ridefmu")).args(args).current_dir(&here).output().unwrap();
+    for platform_unit in ["Road", "QuarterCar2DOF", "HalfCar"] {
+        let packaged = run(&["package", platform_unit, "--out", "fmu", "--platform", "linux64"]);
+        assert!(packaged.status.success(), "{}", String::from_utf8_lossy(&packaged.stderr));
+    }
+    std::fs::create_dir_all(here.join("stale")).unwrap();
+    std::fs::copy(here.join("fmu/Road.fmu"), here.join("stale/Road.fmu")).unwrap();
+    std::fs::copy(here.join("fmu/HalfCar.fmu"), here.join("stale/QuarterCar2DOF.fmu")).unwrap();
+    let road = ["--road-class", "C", "--speed", "20"];
+    let cases: [(&[&str], &str); 12] = [
+        (&["describe", "--model", "road.toml"], "names the unit Road, which ridefmu ships as it is"),
+        (&["frf", "--model", "noroad.toml"], "NoRoad has no roads, whose profiles frf excites by default"),
+        (&[&["ride", "--model", "noroad.toml"][..], &road].concat(), "ride drives the car over a road, and NoRoad has no [[roads]]"),
+        (&["harmonic", "--model", "noroad.toml", "--wavelength", "5", "--speed", "20"], "harmonic drives the car over a road"),
+        (&["compare", "--model", "nobody.toml"], "compare ranks the laws by the body's acceleration body.a"),
+        (
+            &["package", "--model", "blowup.toml", "--out", "out", "--platform", "linux64"],
+            "packaging evaluates the model with every parameter",
+        ),
+        (
+            &[
+                &["sweep", "QuarterCar2DOF", "--grid", "4294967296"][..],
+                &road,
+                &["--vary", "suspension.damping=100..200", "--vary", "suspension.stiffness=1e4..2e4"],
+            ]
+            .concat(),
+            "more than 2^64 designs exceed one sweep's 10000000",
+        ),
+        (
+            &[&["sweep", "QuarterCar2DOF", "--random", "20000000"][..], &road, &["--vary", "suspension.damping=100..200"]].concat(),
+            "20000000 designs exceed one sweep's 10000000",
+        ),
+        (
+            &["ride", "BicycleCar", "--road-class", "C", "--speed", "1e-305", "--white"],
+            "a road vehicle's speed is between 1e-3 and 1e3 m/s",
+        ),
+        (
+            &["simulate", "QuarterCar2DOF", "--fmu-dir", "fmu", "--road", "flat", "--duration", "1e100", "--step", "1e100"],
+            "overflows double precision",
+        ),
+        (&["simulate", "QuarterCar2DOF", "--fmu-dir", "fmu", "--road", "file:high.csv", "--duration", "0.01"], "overflow double precision"),
+        (&["simulate", "QuarterCar2DOF", "--fmu-dir", "stale", "--duration", "0.1"], "is not this ridefmu's QuarterCar2DOF"),
+    ];
+    for (args, message) in cases {
+        let output = run(args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{args:?}: {stderr}");
+        assert!(stderr.contains(message) && !stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+    // Ends, with numbers or a refusal, within what a ride of a bicycle car takes many times over.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ridefmu"))
+        .args(["ride", "--model", "bigseat.toml", "--road-class", "C", "--speed", "20", "--white"])
+        .current_dir(&here)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed().as_secs() > 60 {
+            child.kill().unwrap();
+            panic!("ride on a 1e305 point still runs after 60 s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    assert!(matches!(child.wait().unwrap().code(), Some(0 | 1)));
+    std::fs::remove_dir_all(&here).unwrap();
+}

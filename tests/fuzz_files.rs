@@ -229,12 +229,19 @@ fn check_refusal(message: &str, file: &str, case: &str) {
 
 /// An accepted model made into an FMU, in process: both modelDescriptions (well-formed XML), an
 /// instance whose parameters read back finite, and steps under a moving road, each taken or
-/// refused with a message.
-fn package(definition: &Definition) {
-    for xml in [
+/// refused with a message. Whether it was packaged: a model that is not physical at the values
+/// its structure is probed at is refused, with a message that says so.
+fn package(definition: &Definition) -> bool {
+    let descriptions = [
         ridefmu_runtime::fmi2::description::model_description(definition),
         ridefmu_runtime::fmi3::description::model_description(definition),
-    ] {
+    ];
+    if let Some(Err(refusal)) = descriptions.iter().find(|d| d.is_err()) {
+        let message = refusal.to_string();
+        assert!(message.len() <= MAX_MESSAGE && message.starts_with("packaging"), "{message}");
+        return false;
+    }
+    for xml in descriptions.into_iter().flatten() {
         let mut reader = quick_xml::Reader::from_str(&xml);
         while !matches!(reader.read_event().expect("well-formed XML"), quick_xml::events::Event::Eof) {}
         assert!(xml.contains(&definition.table.guid));
@@ -248,7 +255,7 @@ fn package(definition: &Definition) {
         }
     }
     if unit.initialize().is_err() {
-        return;
+        return true;
     }
     let inputs = table.variables.iter().filter(|v| matches!(v.role, Role::Input(_))).count();
     for k in 0..20 {
@@ -259,6 +266,7 @@ fn package(definition: &Definition) {
             break;
         }
     }
+    true
 }
 
 #[test]
@@ -285,10 +293,7 @@ fn mutated_model_files_make_fmus_or_are_refused_on_a_small_stack() {
         mutants
             .par_iter()
             .map(|(file, text)| match Definition::from_resource(file, text) {
-                Ok(definition) => {
-                    package(&definition);
-                    1
-                }
+                Ok(definition) => usize::from(package(&definition)),
                 Err(Error::ModelFile(d)) => {
                     assert!(d.line >= 1 && d.line <= text.lines().count() + 1, "{d:?}");
                     check_refusal(&Error::ModelFile(d).to_string(), file, text);

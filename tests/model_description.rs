@@ -19,7 +19,7 @@ fn committed_model_descriptions_are_current() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription").join(format!("{}.xml", definition.name()));
         let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
-            committed == model_description(&definition),
+            committed == model_description(&definition).unwrap(),
             "{} is stale: run `cargo run --release -- model-descriptions` and commit the result",
             path.display()
         );
@@ -32,7 +32,7 @@ fn committed_fmi3_model_descriptions_are_current() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/fmi3").join(format!("{}.xml", definition.name()));
         let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
-            committed == model_description3(&definition),
+            committed == model_description3(&definition).unwrap(),
             "{} is stale: run `cargo run --release -- model-descriptions` and commit the result",
             path.display()
         );
@@ -43,7 +43,7 @@ fn committed_fmi3_model_descriptions_are_current() {
 fn packaged_fmi3_fmus_carry_their_description_resource_and_documentation() {
     for definition in Definition::shipped() {
         let name = definition.name();
-        assert_eq!(String::from_utf8(fmu3_entry(name, "modelDescription.xml")).unwrap(), model_description3(&definition));
+        assert_eq!(String::from_utf8(fmu3_entry(name, "modelDescription.xml")).unwrap(), model_description3(&definition).unwrap());
         assert_eq!(String::from_utf8(fmu3_entry(name, &format!("resources/{RESOURCE_FILE}"))).unwrap(), definition.table.resource);
         let html = String::from_utf8(fmu3_entry(name, "documentation/index.html")).unwrap();
         assert!(html.contains("FMI 3.0 FMU") && !html.contains("fmi2"), "{name}: the FMI 3.0 documentation speaks of FMI 2.0");
@@ -54,7 +54,7 @@ fn packaged_fmi3_fmus_carry_their_description_resource_and_documentation() {
 fn packaged_fmus_carry_the_committed_description_and_their_resource() {
     for definition in Definition::shipped() {
         let name = definition.name();
-        assert_eq!(String::from_utf8(fmu_entry(name, "modelDescription.xml")).unwrap(), model_description(&definition));
+        assert_eq!(String::from_utf8(fmu_entry(name, "modelDescription.xml")).unwrap(), model_description(&definition).unwrap());
         assert_eq!(String::from_utf8(fmu_entry(name, &format!("resources/{RESOURCE_FILE}"))).unwrap(), definition.table.resource);
     }
 }
@@ -95,7 +95,10 @@ fn guids_are_distinct_and_follow_the_resource() {
         let altered = format!("{}\n# a comment\n", definition.table.resource);
         let other = Definition::from_resource("altered.toml", &altered).unwrap();
         assert_ne!(other.table.guid, definition.table.guid, "{}", definition.name());
-        assert_eq!(model_description(&other).replace(&other.table.guid, &definition.table.guid), model_description(definition));
+        assert_eq!(
+            model_description(&other).unwrap().replace(&other.table.guid, &definition.table.guid),
+            model_description(definition).unwrap()
+        );
     }
 }
 

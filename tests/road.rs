@@ -178,6 +178,21 @@ fn integer_and_string_parameters_are_checked_before_initialization() {
     assert!(last_message(&r.name).contains("needs iso8608.spacing below"));
 }
 
+/// A random road too long for its grid is a flat road while initialization reads it (the
+/// parameters are checked together only at its end, where it is refused), not a grid of
+/// 2^64 points.
+#[test]
+fn a_road_too_long_to_sample_reads_flat_during_initialization() {
+    let r = Raw::new("Road", "road-too-long");
+    r.setup(None);
+    assert_eq!(set_integer(&r, "profile", 2), OK);
+    assert_eq!(r.set(&["iso8608.length"], &[1e300]), OK);
+    r.enter_init();
+    assert_eq!(r.get(&OUTPUTS[..4]), [0.0; 4]);
+    assert_eq!(unsafe { r.lib.fmi2ExitInitializationMode(r.c) }, ERROR);
+    assert!(last_message(&r.name).contains("samples exceeds 16777216"), "{:?}", messages(&r.name));
+}
+
 /// The road heights of a started ISO 8608 road, bit for bit.
 fn iso_heights(name: &str, class: i32, gd0: f64) -> Vec<u64> {
     let r = Raw::new("Road", name);

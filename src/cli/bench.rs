@@ -301,7 +301,9 @@ fn retune_cost(fmu: &Fmu, model: &Model, repetitions: usize, iterations: usize) 
     instance.setup(0.0, None)?;
     instance.enter_initialization_mode()?;
     instance.exit_initialization_mode()?;
-    let damping = model.parameters.iter().find(|p| p.name.ends_with("suspension.damping")).expect("every model has a suspension damper");
+    let damping = model.parameters.iter().find(|p| p.name.ends_with("suspension.damping")).ok_or_else(|| {
+        Error::Invalid(format!("bench retunes a suspension's damping, and {} has no parameter named *suspension.damping", model.name))
+    })?;
     let vr = [fmu.value_reference(&damping.name)?];
     let f = fmu.functions();
     let c = instance.component();

@@ -51,7 +51,13 @@ pub struct CompareArgs {
 
 impl CompareArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = args::linear_only(self.model.chosen()?, "compare")?;
+        let chosen = args::linear_only(self.model.on_road("compare")?, "compare")?;
+        if chosen.model.output("body.a").is_none() {
+            return Err(Error::Invalid(format!(
+                "compare ranks the laws by the body's acceleration body.a, and {} has none: give the sprung mass's bounce coordinate body = \"body\"",
+                chosen.model.name
+            )));
+        }
         // A model file's car is packaged for the co-simulated laws; the folder goes with it.
         let packaged = PackagedForRun::new(&chosen, "compare")?;
         let options = Options {
@@ -102,7 +108,7 @@ fn pooled(values: impl Iterator<Item = (String, f64)>, suffix: &str) -> f64 {
 
 fn exact_values(metrics: &[Metric]) -> [f64; 4] {
     let rms = |m: &Metric| m.rms.value().unwrap_or(f64::NAN);
-    let body = metrics.iter().find(|m| m.name == "body.a").expect("every car has body.a");
+    let body = metrics.iter().find(|m| m.name == "body.a").expect("compare refuses a car without body.a");
     let all = || metrics.iter().map(|m| (m.name.clone(), rms(m)));
     [rms(body), body.rms_wk.and_then(Rms::value).unwrap_or(f64::NAN), pooled(all(), "suspension.deflection"), pooled(all(), "tire.force")]
 }

@@ -148,6 +148,14 @@ fn listed(frequencies: Vec<f64>) -> Result<Vec<f64>> {
 /// The named inputs (every road's profile where none is named), with the names they go by.
 fn excitations(model: &Model, names: &[String]) -> Result<(Vec<String>, Vec<Excitation>)> {
     if names.is_empty() {
+        if model.roads.is_empty() {
+            let inputs: Vec<&str> = model.inputs.iter().map(|i| i.name.as_str()).collect();
+            return Err(Error::Invalid(format!(
+                "{} has no roads, whose profiles frf excites by default: name an input with --inputs ({})",
+                model.name,
+                if inputs.is_empty() { "it has none".to_string() } else { inputs.join(", ") }
+            )));
+        }
         return Ok((model.roads.iter().map(|r| r.name.clone()).collect(), (0..model.roads.len()).map(Excitation::Road).collect()));
     }
     let found = names.iter().map(|name| {

@@ -68,7 +68,7 @@ pub struct HarmonicArgs {
 
 impl HarmonicArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.chosen()?;
+        let chosen = self.model.on_road("harmonic")?;
         let model = &chosen.model;
         let assignments = args::assignments(model, &self.common.set)?;
         let excitation = Excitation {

@@ -201,7 +201,7 @@ fn write_model_descriptions(out: &Path) -> Result<()> {
     std::fs::create_dir_all(&fmi3_out).map_err(|e| Error::io(&fmi3_out, e))?;
     for definition in Definition::shipped() {
         let editions =
-            [(out, fmi2::description::model_description(&definition)), (&fmi3_out, fmi3::description::model_description(&definition))];
+            [(out, fmi2::description::model_description(&definition)?), (&fmi3_out, fmi3::description::model_description(&definition)?)];
         for (folder, xml) in editions {
             let path = folder.join(format!("{}.xml", definition.name()));
             std::fs::write(&path, xml).map_err(|e| Error::io(&path, e))?;

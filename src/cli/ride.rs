@@ -43,7 +43,7 @@ pub struct RideArgs {
 
 impl RideArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.chosen()?;
+        let chosen = self.model.on_road("ride")?;
         let car = match &self.controller {
             Some(name) => Arc::new(ridefmu_core::control::closed_loop(&chosen.model, Law::from_name(name)?)?),
             None => chosen.model.clone(),
@@ -73,6 +73,28 @@ impl Road {
     pub fn new(class: String, speed: f64, tracks: Tracks, white: bool, min_frequency: Option<f64>, max_frequency: Option<f64>) -> Road {
         let (lo, hi) = if white { (None, None) } else { (Some(ride::iso_band(speed).0), Some(ride::iso_band(speed).1)) };
         Road { class, speed, tracks, min_frequency: min_frequency.or(lo), max_frequency: max_frequency.or(hi) }
+    }
+
+    /// How the tracks relate, in words after a comma, on a model with more than one (empty
+    /// on one track, where they do not matter).
+    pub fn tracks_phrase(&self, model: &Model) -> String {
+        if model.roads.iter().all(|r| r.track == model.roads[0].track) {
+            return String::new();
+        }
+        match self.tracks {
+            Tracks::Independent => ", tracks independent".into(),
+            Tracks::Identical => ", tracks identical".into(),
+            Tracks::Isotropic { width } => format!(", tracks {width} m apart on an isotropic surface"),
+        }
+    }
+
+    /// The tracks' name and width (isotropic) for JSON.
+    pub fn tracks_json(&self) -> (&'static str, Option<f64>) {
+        match self.tracks {
+            Tracks::Independent => ("independent", None),
+            Tracks::Identical => ("identical", None),
+            Tracks::Isotropic { width } => ("isotropic", Some(width)),
+        }
     }
 
     /// The band in words, in Hz and in cycles/m at the speed.
@@ -204,7 +226,8 @@ pub fn to_json(model: &Model, road: &Road, metrics: &[Metric], method: &str, equ
         "linearized": !model.is_linear(),
         "road_class": road.class.to_ascii_uppercase(),
         "speed": road.speed,
-        "tracks": format!("{:?}", road.tracks),
+        "tracks": road.tracks_json().0,
+        "track_width": road.tracks_json().1,
         "min_frequency": road.min_frequency,
         "max_frequency": road.max_frequency,
         "band": road.band(),
@@ -243,11 +266,7 @@ pub fn run(model: &Model, parameters: &[f64], road: &Road, equivalent: bool, as_
         road.class.to_ascii_uppercase(),
         road.speed,
         road.speed * 3.6,
-        match road.tracks {
-            Tracks::Independent => String::new(),
-            Tracks::Identical => ", tracks coherent".into(),
-            Tracks::Isotropic { width } => format!(", tracks {width} m apart on an isotropic surface"),
-        }
+        road.tracks_phrase(model)
     );
     println!("RMS over {}", road.band());
     for parameter in model.parameters.iter().filter(|p| p.name.starts_with("controller.")) {

@@ -24,6 +24,19 @@ impl ModelArgs {
     pub fn chosen(&self) -> Result<Chosen> {
         args::model(self.model.as_deref(), self.model_file.as_deref())
     }
+
+    /// The model for `command`, which drives it over a road: one without roads is refused
+    /// (every response would be 0).
+    pub fn on_road(&self, command: &str) -> Result<Chosen> {
+        let chosen = self.chosen()?;
+        if chosen.model.roads.is_empty() {
+            return Err(Error::Invalid(format!(
+                "{command} drives the car over a road, and {} has no [[roads]] entry for a tire to rest on",
+                chosen.model.name
+            )));
+        }
+        Ok(chosen)
+    }
 }
 
 /// The vehicle speed; a command gives it a default with
@@ -73,11 +86,12 @@ pub struct RoadArgs {
     /// Drive the HalfCar's left and right wheels over the same profile (--tracks identical).
     #[arg(long, conflicts_with = "tracks")]
     coherent: bool,
-    /// How the left and right tracks relate: independent, identical, or isotropic (two lines
-    /// --track-width apart on an isotropic surface).
+    /// How the left and right tracks relate: isotropic (two lines --track-width apart on an
+    /// isotropic surface, as `simulate`'s road has them; the default), independent or
+    /// identical.
     #[arg(long, value_parser = ["independent", "identical", "isotropic"])]
     tracks: Option<String>,
-    /// Distance between the tracks for --tracks isotropic, m (default: the model's, from its
+    /// Distance between isotropic tracks, m (default: the model's, from its
     /// roads' lateral positions, else 1.45).
     #[arg(long)]
     track_width: Option<f64>,
@@ -103,12 +117,15 @@ impl RoadArgs {
                 args::positive(name, f)?;
             }
         }
+        if self.track_width.is_some() && (self.coherent || matches!(self.tracks.as_deref(), Some("independent" | "identical"))) {
+            return Err(Error::Invalid("--track-width is the distance between isotropic tracks: leave it out, or drop --tracks".into()));
+        }
         let tracks = match (self.coherent, self.tracks.as_deref()) {
             (true, _) | (_, Some("identical")) => Tracks::Identical,
-            (_, Some("isotropic")) => Tracks::Isotropic {
+            (_, Some("independent")) => Tracks::Independent,
+            _ => Tracks::Isotropic {
                 width: args::positive("--track-width", self.track_width.or(car_track).unwrap_or(ridefmu_core::road::DEFAULT_TRACK_WIDTH))?,
             },
-            _ => Tracks::Independent,
         };
         let road = ride::Road::new(self.road_class, self.speed.value()?, tracks, self.white, self.min_frequency, self.max_frequency);
         if let (Some(lo), Some(hi)) = (road.min_frequency, road.max_frequency)

@@ -68,7 +68,7 @@ pub struct SimulateArgs {
 
 impl SimulateArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.chosen()?;
+        let chosen = self.model.on_road("simulate")?;
         let controller = self.controller.as_deref().map(Law::from_name).transpose()?;
         let packaged = PackagedForRun::new(&chosen, "simulate")?;
         let options = master::Options {

@@ -69,7 +69,7 @@ pub struct SweepArgs {
 
 impl SweepArgs {
     pub fn run(self) -> Result<()> {
-        let chosen = self.model.chosen()?;
+        let chosen = self.model.on_road("sweep")?;
         let parameters = args::parameters(&chosen.model, &args::assignments(&chosen.model, &self.set)?, false)?;
         // The track width of the base design: a design that moves the wheels keeps it.
         let road = self.road.road(chosen.model.track_width(&parameters))?;
@@ -93,6 +93,9 @@ impl SweepArgs {
         run(&model, &parameters, &road, &Options { vary, sampling, designs, seed, out, parquet, json, plot, quiet })
     }
 }
+
+/// The most designs one sweep runs: 10^7, some 7.5 GB of metrics held at once.
+const MAX_DESIGNS: usize = 10_000_000;
 
 pub struct Options {
     /// `NAME=LOW..HIGH` each.
@@ -183,6 +186,16 @@ pub fn run(model: &Model, base: &[f64], road: &Road, options: &Options) -> Resul
             }
             let ranges = options.vary.iter().map(|v| range(model, v)).collect::<Result<Vec<_>>>()?;
             let vary: Vec<Vary> = ranges.iter().map(|(_, v)| v.clone()).collect();
+            let count = match sampling {
+                Sampling::Grid(n) => n.checked_pow(vary.len() as u32),
+                Sampling::Random(n) | Sampling::LatinHypercube(n) => Some(n),
+            };
+            if count.is_none_or(|count| count > MAX_DESIGNS) {
+                return Err(Error::Invalid(format!(
+                    "{} designs exceed one sweep's {MAX_DESIGNS} (each design's metrics are held until the Pareto front is found, about 750 bytes each): split the sweep",
+                    count.map_or_else(|| "more than 2^64".to_string(), |c| c.to_string())
+                )));
+            }
             let designs = sweep::sample(&vary, sampling, options.seed);
             let n = designs.len();
             (ranges.into_iter().map(|(n, _)| n).collect(), designs, vec![None; n])
@@ -251,12 +264,13 @@ fn print_summary(
         println!("{note}");
     }
     println!(
-        "{} designs of {} in {elapsed:.2} s ({:.0} designs/s on {} threads), RMS over {}",
+        "{} designs of {} in {elapsed:.2} s ({:.0} designs/s on {} threads), RMS over {}{}",
         outcomes.len(),
         model.name,
         outcomes.len() as f64 / elapsed,
         rayon::current_num_threads(),
-        road.band()
+        road.band(),
+        road.tracks_phrase(model)
     );
     report_bad(outcomes);
     println!("Pareto front (comfort: Wk RMS m/s2, road holding: tire load RMS N, suspension travel: RMS m): {} designs", front.len());

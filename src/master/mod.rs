@@ -103,14 +103,30 @@ pub struct Fmus {
 
 impl Fmus {
     pub fn open(model: &Model, options: &Options) -> Result<Fmus> {
-        let road = Fmu::open(&fmu_path(&options.fmu_dir, "Road")?)?;
-        let car = Fmu::open(&match &options.car_fmu {
-            Some(path) => path.clone(),
-            None => fmu_path(&options.fmu_dir, &model.name)?,
-        })?;
-        let controller =
-            options.controller.map(|_| fmu_path(&options.fmu_dir, "SuspensionController").and_then(|p| Fmu::open(&p))).transpose()?;
+        let road = shipped(&options.fmu_dir, "Road")?;
+        let car = match &options.car_fmu {
+            Some(path) => Fmu::open(path)?,
+            None => shipped(&options.fmu_dir, &model.name)?,
+        };
+        let controller = options.controller.map(|_| shipped(&options.fmu_dir, "SuspensionController")).transpose()?;
         Ok(Fmus { road, car, controller })
+    }
+}
+
+/// The shipped unit `name`'s FMU in `fmu_dir`, refused where it is another unit of that name
+/// (a stale build, or a model file's car packaged under a shipped name): its numbers would
+/// be that unit's.
+fn shipped(fmu_dir: &Path, name: &str) -> Result<Fmu> {
+    let path = fmu_path(fmu_dir, name)?;
+    let fmu = Fmu::open(&path)?;
+    match ridefmu_runtime::fmu::Definition::find(name) {
+        Some(definition) if definition.table.guid != fmu.guid => Err(Error::Invalid(format!(
+            "{} is not this ridefmu's {name} (its guid {} is not {}): package the FMUs again (`cargo run --release`, or `ridefmu package {name}`), or point --fmu-dir at this version's",
+            path.display(),
+            fmu.guid,
+            definition.table.guid
+        ))),
+        _ => Ok(fmu),
     }
 }
 
@@ -479,7 +495,7 @@ impl Recorder {
     /// The outputs after `k` steps.
     pub fn record(&mut self, k: usize, r: &[f64], y: &[f64]) -> Result<()> {
         let t = k as f64 * self.h;
-        self.summary.add(y, t >= self.settle);
+        self.summary.add(y, t, t >= self.settle)?;
         if let Some((w, path)) = &mut self.csv
             && k.is_multiple_of(self.every)
         {

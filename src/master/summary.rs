@@ -10,7 +10,7 @@ use nalgebra::DMatrix;
 use ridefmu_core::analysis::ride::static_loads;
 use ridefmu_core::analysis::weighting::wk_state_space;
 use ridefmu_core::engine::{Discrete, LANES, panels_for};
-use ridefmu_core::error::Result;
+use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::{ElementKind, Model, Motion, Quantity};
 use serde_json::{Map, Value, json};
 
@@ -48,20 +48,23 @@ struct Weighting {
 }
 
 impl Weighting {
-    fn new(h: f64) -> Weighting {
+    fn new(h: f64) -> Result<Weighting> {
         let (a, b, c, d) = wk_state_space();
         let states = a.nrows();
-        Weighting { discrete: Discrete::new(&a, &b, h), c, d, h, z: vec![0.0; states + 1], scratch: vec![[0.0; LANES]; panels_for(states)] }
+        let discrete = Discrete::try_new(&a, &b, h, 0)?;
+        Ok(Weighting { discrete, c, d, h, z: vec![0.0; states + 1], scratch: vec![[0.0; LANES]; panels_for(states)] })
     }
 
-    /// Advances from the previous sample to `u` and returns the weighted value at `u`.
-    fn push(&mut self, u: f64) -> f64 {
+    /// Advances from the previous sample to `u` and returns the weighted value at `u`, `None`
+    /// where the filter's state overflows (a sample near the largest double).
+    fn push(&mut self, u: f64) -> Option<f64> {
         let input = self.z.len() - 1;
         let slope = [(u - self.z[input]) / self.h];
-        // A finite sample keeps the stable filter's state finite.
-        assert!(self.discrete.advance(&mut self.z, Some(&slope), &mut self.scratch, None), "the Wk filter's state stays finite");
+        if !slope[0].is_finite() || !self.discrete.advance(&mut self.z, Some(&slope), &mut self.scratch, None) {
+            return None;
+        }
         self.z[input] = u;
-        (0..input).map(|k| self.c[(0, k)] * self.z[k]).sum::<f64>() + self.d * u
+        Some((0..input).map(|k| self.c[(0, k)] * self.z[k]).sum::<f64>() + self.d * u).filter(|aw| aw.is_finite())
     }
 }
 
@@ -150,7 +153,7 @@ impl Summary {
                     plain: Moments::default(),
                     weighted: Moments::default(),
                     fourth_power: 0.0,
-                    weighting: Weighting::new(h),
+                    weighting: Weighting::new(h)?,
                 }),
                 Some(unit) => outputs.push((source, output.name.clone(), unit, Moments::default())),
             }
@@ -158,12 +161,18 @@ impl Summary {
         Ok(Summary { exposures, outputs, contacts, h })
     }
 
-    /// One sample of the car's outputs; `counted` once past the settling time.
-    pub fn add(&mut self, y: &[f64], counted: bool) {
+    /// One sample of the car's outputs at `t`; `counted` once past the settling time. An
+    /// acceleration out of double precision's range ends the run.
+    pub fn add(&mut self, y: &[f64], t: f64, counted: bool) -> Result<()> {
         for e in &mut self.exposures {
             let a = y[e.index];
             // The filter runs from the start, so that the settling time settles it too.
-            let aw = e.weighting.push(a);
+            let aw = e.weighting.push(a).ok_or_else(|| {
+                Error::Step(format!(
+                    "at t = {t} s {} = {a:e} m/s2 and its Wk weighting overflow double precision: a road or a parameter far out of scale",
+                    e.name
+                ))
+            })?;
             if counted {
                 e.plain.add(a);
                 e.weighted.add(aw);
@@ -171,7 +180,7 @@ impl Summary {
             }
         }
         if !counted {
-            return;
+            return Ok(());
         }
         for (index, _, _, moments) in &mut self.outputs {
             moments.add(y[*index]);
@@ -189,6 +198,7 @@ impl Summary {
             }
             c.active = active;
         }
+        Ok(())
     }
 
     /// `{"body.a": {"rms", "rms_wk", "peak", "vdv"}, …, "body.pitchAcc": {"rms", "peak"}, …}`.

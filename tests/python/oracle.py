@@ -13,6 +13,7 @@ import tomllib
 
 import numpy as np
 import scipy.linalg
+import scipy.special
 
 import fmus
 
@@ -89,6 +90,7 @@ class File:
         self.defaults["rayleigh.alpha"] = float(rayleigh.get("alpha", 0.0))
         self.defaults["rayleigh.beta"] = float(rayleigh.get("beta", 0.0))
         self.roads = [(r["name"], r.get("track", ""), r.get("position", 0.0)) for r in d.get("roads", [])]
+        self.lateral = {r.get("track", ""): r["lateral"] for r in reversed(d.get("roads", [])) if "lateral" in r}
         self.points = [(q["name"], q["geometry"]) for q in d.get("points", [])]
 
     def characteristic(self, element, part, value):
@@ -146,6 +148,13 @@ def coordinates(model):
 
 def inputs(model):
     return file(model).inputs()
+
+
+def track_width(model, p):
+    """The distance from the first track's roads to the second's, from their lateral positions."""
+    lateral = file(model).lateral
+    first, second = dict.fromkeys(t for _, t, _ in file(model).roads)
+    return evaluate(lateral[first], p) - evaluate(lateral[second], p)
 
 
 def road_elements(model):
@@ -303,11 +312,12 @@ def random_parameters(model, rng):
     return p
 
 
-def ride(model, p, cls, speed, outputs, f_max=None, coherent=False, f_min=None, weight=None):
+def ride(model, p, cls, speed, outputs, f_max=None, coherent=False, f_min=None, weight=None, width=None):
     """RMS of every output on an ISO 8608 road, and the relative error estimate of each:
     white road velocity of intensity q = 2 pi^2 n0^2 Gd v (from f_min up to f_max Hz if given), the
     wheels on a track seeing one profile, each delayed by its distance behind the foremost;
-    tracks uncorrelated unless coherent; every output's static responses to each track's
+    tracks uncorrelated unless coherent, or, given their distance `width`, two lines on an
+    isotropic surface, of coherence gamma = x K1(x) at x = w width / v; every output's static responses to each track's
     elevation must sum to 0 unless f_min is given (else its RMS is infinite). driver.a is the body point 0.4 m ahead and 0.35 m left
     of the centre of gravity (the CLI's default --seat). weight(f), if given, a frequency weighting
     (of f in Hz) whose squared magnitude multiplies every spectrum. The spectrum is integrated by adaptive
@@ -358,11 +368,14 @@ def ride(model, p, cls, speed, outputs, f_max=None, coherent=False, f_min=None, 
         w = np.asarray(w, dtype=float)
         x = np.linalg.solve(1j * w[:, None, None] * np.eye(2 * m.n) - Ab, np.broadcast_to(Bb, (len(w),) + Bb.shape))
         h = CAb @ x[:, :, 0:r:2] + Cb @ x[:, :, 1:r:2] + Dy[:, 1:r:2]
-        total = np.zeros((len(w), len(outputs)))
-        for t in set(tracks):
-            s = sum(h[:, :, j] * np.exp(-1j * w * delays[j])[:, None] + gain[:, j] * steps(w, j)[:, None]
-                    for j in range(m.roads) if tracks[j] == t)
-            total += np.abs(s) ** 2
+        per_track = [sum(h[:, :, j] * np.exp(-1j * w * delays[j])[:, None] + gain[:, j] * steps(w, j)[:, None]
+                         for j in range(m.roads) if tracks[j] == t) for t in sorted(set(tracks))]
+        total = sum(np.abs(s) ** 2 for s in per_track)
+        if width is not None:
+            # x K1(x) is 1 at 0, and beyond x = 700 K1 underflows to 0, as gamma does in doubles.
+            x = np.clip(w * width / speed, np.finfo(float).tiny, 700)
+            gamma = np.where(w * width / speed > 700, 0.0, x * scipy.special.kv(1, x))
+            total = total + 2 * (per_track[0] * per_track[1].conj()).real * gamma[:, None]
         if weight is not None:
             total *= np.abs(weight(w / (2 * np.pi))[:, None]) ** 2
         return total

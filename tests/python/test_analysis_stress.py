@@ -210,7 +210,9 @@ def test_ride_equals_a_quadrature_oracle_on_the_stress_set(model, label, overrid
     quadratures' error estimates (each doubled, estimates being estimates), unbounded ones
     exactly those that a damper on the road feeds the white road velocity."""
     p = stress.parameters(model, overrides)
-    done = cli.run("ride", *cli.model(model), *cli.sets(p), "--road-class", "C", "--speed", 20, "--white", "--json")
+    # The oracle's tracks are independent, as are the unbounded outputs' random walks here.
+    done = cli.run("ride", *cli.model(model), *cli.sets(p), "--road-class", "C", "--speed", 20, "--white", "--json",
+                   "--tracks", "independent")
     if undamped(model, p):
         assert done.returncode != 0 and "no damper reaches" in done.stderr, done.stderr
         return

@@ -115,12 +115,21 @@ def test_ride_defaults_to_the_iso_8608_band_and_white_leaves_the_tire_load_unbou
 def test_half_car_tracks_coherent_or_not():
     # A symmetric half car: left and right transfer functions are mirror images.
     kw = ("--road-class", "D", "--speed", "20", "--set", "right.distance=0.7")
-    independent = cli.json_of("ride", "HalfCar", *kw)["metrics"]
+    independent = cli.json_of("ride", "HalfCar", *kw, "--tracks", "independent")["metrics"]
     coherent = cli.json_of("ride", "HalfCar", *kw, "--coherent")["metrics"]
     # The same profile under both wheels cannot roll it; only roundoff is left.
     assert coherent["body.rollAcc"]["rms"] < 1e-6 * independent["body.rollAcc"]["rms"]
     # Bounce sees both tracks: |H + H|^2 = 4 |H|^2 coherent against 2 |H|^2 independent.
     assert coherent["body.a"]["rms"] ** 2 == pytest.approx(2 * independent["body.a"]["rms"] ** 2, rel=1e-8)
+    # The default, an isotropic surface, has the tracks' coherence 0 < x K1(x) < 1 between: it
+    # rolls the car less and heaves it more than independent tracks, and says so.
+    default = cli.run("ride", "HalfCar", *kw)
+    isotropic = cli.json_of("ride", "HalfCar", *kw)
+    assert (isotropic["tracks"], isotropic["track_width"]) == ("isotropic", 1.4), isotropic
+    assert "tracks 1.4 m apart on an isotropic surface" in default.stdout.splitlines()[0], default.stdout
+    metrics = isotropic["metrics"]
+    assert coherent["body.rollAcc"]["rms"] < metrics["body.rollAcc"]["rms"] < 0.99 * independent["body.rollAcc"]["rms"]
+    assert 1.01 * independent["body.a"]["rms"] < metrics["body.a"]["rms"] < coherent["body.a"]["rms"]
 
 
 @pytest.mark.parametrize("model", MODELS)

@@ -139,7 +139,7 @@ def test_full_car_ride_equals_the_cross_spectral_oracle(coherent):
     p = oracle.parameters("FullCar")
     speed, f_max = 60 / 3.6, 25.0
     out = cli.json_of("ride", "FullCar", "--road-class", "C", "--speed", speed, "--white", "--max-frequency", f_max,
-                      *(["--coherent"] if coherent else []))
+                      *(["--coherent"] if coherent else ["--tracks", "independent"]))
     names = list(out["metrics"])
     assert "driver.a" in names
     expected = ride_oracle("FullCar", p, "C", speed, f_max, names, coherent)
@@ -155,6 +155,9 @@ def test_full_car_ride_equals_the_cross_spectral_oracle(coherent):
     ("FullCar", "independent", 80 / 3.6),
     ("FullCar", "identical", 30 / 3.6),
     ("BicycleCar", "independent", 10.0),
+    ("FullCar", "isotropic", 80 / 3.6),
+    ("FullCar", "isotropic", 5.0),
+    ("HalfCar", "isotropic", 20.0),
 ])
 def test_white_ride_with_wheelbase_delays_equals_the_spectral_oracle(model, tracks, speed):
     """White road velocity to infinity, the rear wheels the front ones' delayed copies: ride
@@ -162,7 +165,8 @@ def test_white_ride_with_wheelbase_delays_equals_the_spectral_oracle(model, trac
     must equal scipy's integral of the cross spectra from 0 to infinity, Wk-weighted too,
     within the two error estimates (each doubled) on every metric. The oracle keeps each
     wheel's static response to its track's elevation, which the delay leaves in a
-    suspension's warp and a tire's load."""
+    suspension's warp and a tire's load. Isotropic tracks (the default) add their cross
+    spectrum weighed by x K1(x), the car's track width apart."""
     out = cli.json_of("ride", model, "--road-class", "C", "--speed", speed, "--white", "--tracks", tracks)
     assert out["integration"]["method"].startswith("exact"), out["integration"]
     reported = out["integration"]["largest_estimated_relative_error"]
@@ -170,10 +174,12 @@ def test_white_ride_with_wheelbase_delays_equals_the_spectral_oracle(model, trac
     # A tire's damping on the road feeds its velocity through: no finite RMS unweighted.
     names = [n for n in out["metrics"] if out["metrics"][n]["rms"] is not None]
     coherent = tracks == "identical"
-    plain, plain_error = oracle.ride(model, p, "C", speed, names, coherent=coherent)
+    width = oracle.track_width(model, p) if tracks == "isotropic" else None
+    assert (out["tracks"], out["track_width"]) == (tracks, width), out
+    plain, plain_error = oracle.ride(model, p, "C", speed, names, coherent=coherent, width=width)
     weighted_names = [n for n in out["metrics"] if out["metrics"][n].get("rms_wk") is not None]
     assert "driver.a" in weighted_names
-    weighted, weighted_error = oracle.ride(model, p, "C", speed, weighted_names, coherent=coherent, weight=wk)
+    weighted, weighted_error = oracle.ride(model, p, "C", speed, weighted_names, coherent=coherent, weight=wk, width=width)
     for name in names:
         bound = 2 * (reported + plain_error[name]) + 1e-14
         assert out["metrics"][name]["rms"] == pytest.approx(plain[name], rel=bound), name

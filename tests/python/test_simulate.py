@@ -299,12 +299,18 @@ def test_the_road_unit_takes_the_cars_track_width_and_wheelbase(tmp_path):
 
 
 def test_ride_on_an_isotropic_surface_takes_the_cars_track_width(tmp_path):
-    """`ride --tracks isotropic` puts the tracks the car's width apart unless told otherwise."""
+    """`ride --tracks isotropic` puts the tracks the car's width apart unless told otherwise,
+    and is ride's default, as it is simulate's: the header says so."""
     pickup = _pickup(tmp_path / "pickup.toml")
     ride = lambda *extra: cli.json_of("ride", "--model", pickup, "--road-class", "C", "--speed", 20, "--tracks", "isotropic", *extra)
     own, told, default = ride(), ride("--track-width", 1.6), ride("--track-width", 1.45)
     assert own["metrics"] == told["metrics"]
     assert own["metrics"]["body.rollAcc"]["rms"] != default["metrics"]["body.rollAcc"]["rms"]
+    bare = cli.run("ride", "--model", pickup, "--road-class", "C", "--speed", 20)
+    assert bare.returncode == 0, bare.stderr
+    assert bare.stdout.splitlines()[0].endswith("tracks 1.6 m apart on an isotropic surface"), bare.stdout
+    as_json = cli.json_of("ride", "--model", pickup, "--road-class", "C", "--speed", 20)
+    assert (as_json["tracks"], as_json["track_width"], as_json["metrics"]) == ("isotropic", 1.6, own["metrics"])
 
 
 def _csv_columns(path):

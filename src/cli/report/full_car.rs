@@ -49,7 +49,7 @@ pub fn full_car_section(figures: &Path) -> Result<Section> {
             "Jazar's full car (7 DOF: body bounce, pitch and roll on four wheels, front anti-roll bar 10 kN·m/rad, physical \
              dampers 5 kN·s/m, no Rayleigh damping). Modes from K u = ω² M u; the figure draws each mode at the four corners. \
              Transmissibilities from a road under all four wheels at 50 km/h, the rear wheels {:.3} s behind the front. Ride on \
-             ISO 8608 roads up to {} cycles/m, left and right tracks uncorrelated, the rear \
+             ISO 8608 roads up to {} cycles/m, left and right tracks the car's track width apart on an isotropic surface, the rear \
              wheels on the front ones' profile delayed by the wheelbase; the comfort value is ISO 2631-1's Wk-weighted RMS \
              vertical acceleration at the driver's position. Mean squares are proportional to Gd(n0), so each speed is \
              computed once and scaled across classes.",
@@ -168,7 +168,8 @@ fn ride_on_roads(model: &Model, parameters: &[f64], figures: &Path) -> Result<(R
         let v = kmh / 3.6;
         let band = ride::ISO_8608_BAND.1 * v;
         let gds: Vec<f64> = FIVE_CLASSES.iter().map(|(_, gd)| *gd).collect();
-        let by_class = ride::metrics_by_class(&with_driver, parameters, &gds, v, Tracks::Independent, (None, Some(band)))?;
+        let tracks = Tracks::Isotropic { width: model.track_width(parameters).unwrap_or(ridefmu_core::road::DEFAULT_TRACK_WIDTH) };
+        let by_class = ride::metrics_by_class(&with_driver, parameters, &gds, v, tracks, (None, Some(band)))?;
         for (k, ((class, _), metrics)) in FIVE_CLASSES.iter().zip(&by_class).enumerate() {
             let value = |name: &str, weighted: bool| {
                 let m = metrics.iter().find(|m| m.name == name).expect("a ride metric");

@@ -184,6 +184,30 @@ impl Covariance {
         Some(Covariance { a: ss.a.clone(), b, d, g, sources, own, pairs, p, e, f, p_size, cross, conditioning: high / low })
     }
 
+    /// Each cluster's response to its source's unit white velocity at `omega` rad/s, delay
+    /// included, for each output row of `c`: `e^{-iωτ_k} (c (iω − A)⁻¹ B̃_k + d_k) + g_k
+    /// (e^{-iωτ_k} − e^{-iωT}) / (iω)`, `T` the last delay of the cluster's source. The second
+    /// term's `e^{-iωT}` sums to 0 over a source whose steps do (an output that does not
+    /// drift), and with it the steps' `1/(iω)` is `(T − τ_k) e^{-iω(τ_k + T)/2} sinc(ω(T −
+    /// τ_k)/2)`, without cancellation as `ω → 0`. `delays` and `ends` (`T`) per cluster.
+    pub(super) fn responses(&self, c: &DMatrix<f64>, outputs: &[usize], omega: f64, delays: &[f64], ends: &[f64]) -> DMatrix<Complex<f64>> {
+        let n = self.a.nrows();
+        let s = Complex::new(0.0, omega);
+        let shifted = DMatrix::from_fn(n, n, |i, j| if i == j { s } else { Complex::new(0.0, 0.0) } - self.a[(i, j)]);
+        let x = shifted
+            .lu()
+            .solve(&self.b.map(|v| Complex::new(v, 0.0)))
+            .unwrap_or_else(|| DMatrix::from_element(n, self.b.ncols(), Complex::new(f64::NAN, 0.0)));
+        let dynamic = c.map(|v| Complex::new(v, 0.0)) * x;
+        DMatrix::from_fn(outputs.len(), self.b.ncols(), |i, k| {
+            let span = ends[k] - delays[k];
+            let half = 0.5 * omega * span;
+            let sinc = if half == 0.0 { 1.0 } else { half.sin() / half };
+            let steps = Complex::from_polar(span * sinc, -0.5 * omega * (delays[k] + ends[k]));
+            Complex::from_polar(1.0, -omega * delays[k]) * (dynamic[(i, k)] + self.d[(outputs[i], k)]) + steps * self.g[(outputs[i], k)]
+        })
+    }
+
     /// The variance per unit intensity of output `output` (`c` its row of `C`), Wk-weighted or
     /// not, and an estimate of its relative roundoff: `N² ε κ S / σ²` over the `N` states, `κ`
     /// the operators' conditioning and `S` the sum of the terms' magnitudes (the bound of an

@@ -16,6 +16,7 @@ use std::f64::consts::PI;
 use nalgebra::{Complex, DMatrix, DVector};
 
 use super::covariance::Covariance;
+use super::inter_track::InterTrack;
 use super::quadrature::{self, Integral};
 use super::weighting;
 use crate::assembly::{ElementValues, Mechanics, Modes, StateSpace, element_values};
@@ -72,12 +73,16 @@ pub struct Ride {
     drifts: Vec<bool>,
     /// Band limit of the road spectrum, rad/s (`None`: the whole white spectrum).
     max_omega: Option<f64>,
-    /// The quadrature's panels; empty where `covariance` answers.
+    /// The quadrature's panels; empty where `covariance` answers alone.
     breakpoints: Vec<f64>,
     /// What the quadrature's panels are built from: the band in rad/s and the natural frequencies.
     band_omega: (Option<f64>, Option<f64>),
     natural: Vec<f64>,
     covariance: Option<Covariance>,
+    /// With `covariance` of each track alone, the isotropic tracks' cross terms, and per
+    /// output whether it drifts under one track alone (a roll that the tracks' elevations
+    /// cancel only together: the whole spectrum is integrated for it).
+    inter_track: Option<(InterTrack, Vec<bool>)>,
 }
 
 /// The RMS of an output, or why it has none.
@@ -165,26 +170,38 @@ impl Ride {
         // White road velocity makes the car a finite system driven by white noise where any two
         // clusters see one profile or uncorrelated ones: then each source of profile (a track,
         // or both where they are identical) is one noise, and its clusters its delayed copies.
-        let sources: Option<Vec<Vec<usize>>> = match tracks {
-            Tracks::Identical => Some(vec![(0..clusters.len()).collect()]),
-            _ if clusters.iter().all(|c| c.1 == clusters[0].1) => Some(vec![(0..clusters.len()).collect()]),
-            Tracks::Independent => {
+        // Isotropic tracks are each such a source too, their cross terms added by quadrature.
+        let sources: Vec<Vec<usize>> = match tracks {
+            Tracks::Identical => vec![(0..clusters.len()).collect()],
+            Tracks::Independent | Tracks::Isotropic { .. } => {
                 let mut keys: Vec<usize> = clusters.iter().map(|c| c.1).collect();
                 keys.sort_unstable();
                 keys.dedup();
-                Some(keys.iter().map(|&t| (0..clusters.len()).filter(|&k| clusters[k].1 == t).collect()).collect())
+                keys.iter().map(|&t| (0..clusters.len()).filter(|&k| clusters[k].1 == t).collect()).collect()
             }
-            Tracks::Isotropic { .. } => None,
         };
-        let covariance = match sources {
-            Some(sources) if band == (None, None) && rigid == 0 => {
-                let delayed: Vec<(f64, Vec<usize>)> = clusters.iter().map(|(delay, _, roads)| (*delay, roads.clone())).collect();
-                Covariance::new(&state_space, &road_inputs, &delayed, sources)
+        let covariance = if band == (None, None) && rigid == 0 {
+            let delayed: Vec<(f64, Vec<usize>)> = clusters.iter().map(|(delay, _, roads)| (*delay, roads.clone())).collect();
+            Covariance::new(&state_space, &road_inputs, &delayed, sources.clone())
+        } else {
+            None
+        };
+        let band_omega = (min_frequency.map(|f| 2.0 * PI * f), max_omega);
+        let inter_track = match (tracks, &covariance) {
+            (Tracks::Isotropic { width }, Some(_)) => {
+                let fastest = state_space.a.complex_eigenvalues().iter().map(|l| l.norm()).fold(0.0, f64::max);
+                InterTrack::new(&clusters, width, speed, fastest, |limit| breakpoints(&state_space, &modes.omega, (None, Some(limit)))).map(
+                    |cross| {
+                        let groups: Vec<Vec<usize>> =
+                            sources.iter().map(|source| source.iter().flat_map(|&k| clusters[k].2.iter().copied()).collect()).collect();
+                        (cross, self::drifts(&state_space, &road_inputs, &groups, rigid))
+                    },
+                )
             }
             _ => None,
         };
-        let band_omega = (min_frequency.map(|f| 2.0 * PI * f), max_omega);
-        let breakpoints = if covariance.is_some() { Vec::new() } else { breakpoints(&state_space, &modes.omega, band_omega) };
+        let breakpoints =
+            if covariance.is_some() && inter_track.is_none() { Vec::new() } else { breakpoints(&state_space, &modes.omega, band_omega) };
         let intensity = velocity_intensity(gd, speed);
         let natural = modes.omega;
         Ok(Ride {
@@ -199,6 +216,7 @@ impl Ride {
             band_omega,
             natural,
             covariance,
+            inter_track,
             drifts,
         })
     }
@@ -209,16 +227,20 @@ impl Ride {
         if self.covariance.take().is_some() {
             self.breakpoints = breakpoints(&self.state_space, &self.natural, self.band_omega);
         }
+        self.inter_track = None;
         self
     }
 
     /// How the mean squares are computed.
     pub fn method(&self) -> &'static str {
-        match self.covariance {
-            Some(_) => {
+        match (&self.covariance, &self.inter_track) {
+            (Some(_), Some(_)) => {
+                "exact stationary covariance of each track (Lyapunov equations, balanced and refined; wheelbase delays by the exponential of A), Wk's states appended; the isotropic tracks' cross terms by adaptive Gauss-Kronrod 7/15 over frequency, to where their coherence falls below 2e-21"
+            }
+            (Some(_), None) => {
                 "exact stationary covariance (Lyapunov equations, balanced and refined; wheelbase delays by the exponential of A), Wk's states appended"
             }
-            None => "adaptive Gauss-Kronrod 7/15 over frequency, panels between the natural frequencies, mapped tail to infinity",
+            (None, _) => "adaptive Gauss-Kronrod 7/15 over frequency, panels between the natural frequencies, mapped tail to infinity",
         }
     }
 
@@ -306,7 +328,7 @@ impl Ride {
     /// which joins the error estimate.
     pub fn rms_many(&self, requests: &[(usize, bool)]) -> Vec<Rms> {
         let mut out = vec![Rms::Unbounded; requests.len()];
-        let mut asked = Vec::new();
+        let (mut asked, mut exact) = (Vec::new(), Vec::new());
         // Outputs with the same row of C and D (a driver over the quarter car's body) share one.
         let mut aliases = Vec::new();
         let same = |a: usize, b: usize| {
@@ -323,19 +345,19 @@ impl Ride {
                 aliases.push((i, k));
                 continue;
             }
-            match &self.covariance {
-                Some(covariance) => {
+            let alone = self.inter_track.as_ref().is_some_and(|(_, drifts)| drifts[output]);
+            match (&self.covariance, alone) {
+                (Some(covariance), false) => {
                     let c = self.state_space.c.rows(output, 1).clone_owned();
                     match covariance.variance(&c, output, weighted) {
-                        Some((variance, relative)) => {
-                            out[i] = Rms::Finite { rms: (self.intensity * variance).sqrt(), relative_error: 0.5 * relative };
-                        }
+                        Some(found) => exact.push((i, found)),
                         None => asked.push(i),
                     }
                 }
-                None => asked.push(i),
+                _ => asked.push(i),
             }
         }
+        self.add_exact(requests, &exact, &mut out);
         let copy = |mut out: Vec<Rms>| {
             aliases.iter().for_each(|&(i, k)| out[i] = out[k]);
             out
@@ -345,12 +367,17 @@ impl Ride {
         }
         let requested: Vec<(usize, bool)> = asked.iter().map(|&i| requests[i]).collect();
         let n = requested.len();
-        let body =
-            quadrature::integrate_many(|w| self.spectra(&requested, w), &self.breakpoints, RELATIVE_TOLERANCE, &vec![0.0; n], MAX_PANELS);
+        // Where the covariance answered for most, the panels are made for the rest here.
+        let panels = if self.breakpoints.is_empty() {
+            std::borrow::Cow::Owned(breakpoints(&self.state_space, &self.natural, self.band_omega))
+        } else {
+            std::borrow::Cow::Borrowed(&self.breakpoints)
+        };
+        let body = quadrature::integrate_many(|w| self.spectra(&requested, w), &panels, RELATIVE_TOLERANCE, &vec![0.0; n], MAX_PANELS);
         let tail = match self.max_omega {
             Some(_) => vec![Integral { value: 0.0, error: 0.0 }; n],
             None => {
-                let last = *self.breakpoints.last().expect("breakpoints");
+                let last = *panels.last().expect("the panels start at 0");
                 let smooth = |w: f64| self.spectra_parts(&requested, w).into_iter().map(|(smooth, _)| smooth).collect();
                 let absolute: Vec<f64> = body.iter().map(|b| RELATIVE_TOLERANCE * b.value.abs()).collect();
                 let mut tail = quadrature::integrate_to_infinity_many(smooth, last, RELATIVE_TOLERANCE, &absolute, MAX_PANELS);
@@ -377,6 +404,24 @@ impl Ride {
             out[i] = Rms::Finite { rms: variance.sqrt(), relative_error: 0.5 * error / variance };
         }
         copy(out)
+    }
+
+    /// The RMS of each `(request, (variance, relative error))` the covariance gave, with the
+    /// isotropic tracks' cross terms added where there are any.
+    fn add_exact(&self, requests: &[(usize, bool)], exact: &[(usize, (f64, f64))], out: &mut [Rms]) {
+        let cross = match (&self.inter_track, &self.covariance) {
+            (Some((inter_track, _)), Some(covariance)) if !exact.is_empty() => {
+                let asked: Vec<(usize, bool)> = exact.iter().map(|&(i, _)| requests[i]).collect();
+                let own: Vec<f64> = exact.iter().map(|&(_, (variance, _))| variance).collect();
+                inter_track.variances(covariance, &self.state_space, &asked, &own, RELATIVE_TOLERANCE, MAX_PANELS)
+            }
+            _ => vec![Integral { value: 0.0, error: 0.0 }; exact.len()],
+        };
+        for (&(i, (variance, relative)), cross) in exact.iter().zip(cross) {
+            let total = variance + cross.value;
+            let error = relative * variance.abs() + cross.error;
+            out[i] = Rms::Finite { rms: (self.intensity * total).sqrt(), relative_error: 0.5 * error / total };
+        }
     }
 }
 

@@ -18,7 +18,8 @@ pub(crate) fn balance(g: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
         for i in 0..n {
             let column: f64 = (0..n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
             let row: f64 = (0..n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
-            if column == 0.0 || row == 0.0 {
+            // An overflowed norm has no scale to even out (and would never halve).
+            if column == 0.0 || row == 0.0 || !column.is_finite() || !row.is_finite() {
                 continue;
             }
             let (mut c, mut r, mut f) = (column, row, 1.0);

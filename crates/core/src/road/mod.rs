@@ -83,10 +83,11 @@ impl Samples {
                 if x < 0.0 {
                     return level(self.values[0]);
                 }
-                let k = x.floor() as usize;
-                if k + 1 >= n {
+                // Compared as a float: beyond usize's range the index would saturate.
+                if x >= (n - 1) as f64 {
                     return level(self.values[n - 1]);
                 }
+                let k = x.floor() as usize;
                 linear(k, x - k as f64, *spacing, self.values[k + 1])
             }
             Grid::Listed(d) => {
@@ -176,6 +177,9 @@ mod tests {
         assert_eq!(periodic.at(1.75), Point { z: -0.5, slope: 2.0, ..Point::default() });
         assert_eq!(periodic.at(2.25).z, periodic.at(0.25).z);
         assert_eq!(periodic.at(-0.25).z, periodic.at(1.75).z);
+        // Beyond usize's range of samples (a spacing of 1e-30 m read at 1 m): level.
+        let fine = Samples { distances: Grid::Uniform { start: 0.0, spacing: 1e-30 }, values: vec![0.01, 0.02], periodic: false };
+        assert_eq!(fine.at(1.0), Point { z: 0.02, ..Point::default() });
     }
 
     #[test]

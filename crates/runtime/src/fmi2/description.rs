@@ -4,22 +4,37 @@
 use std::collections::BTreeSet;
 
 use super::{CAPABILITIES, LOG_CATEGORIES};
-use crate::fmu::structure::{Kind, Rows, initial_dependencies, linear_dependencies};
+use crate::fmu::structure::{Dependencies, Kind, LinearDependencies, Rows, initial_dependencies, linear_dependencies};
 use crate::fmu::xml::{
     XmlWriter, causality, document, flag, initial, start, variability, write_categories, write_default_experiment, write_units,
 };
 use crate::fmu::{Causality, Definition, Type, Variable};
+use ridefmu_core::error::Result;
 
 /// Space-separated 1-based variable indices.
 fn indices(variables: impl IntoIterator<Item = usize>) -> String {
     variables.into_iter().map(|v| (v + 1).to_string()).collect::<Vec<_>>().join(" ")
 }
 
-pub fn model_description(definition: &Definition) -> String {
-    document(|w| write(w, definition))
+/// The modelDescription.xml, or why the model's structure could not be found (see
+/// [`crate::fmu::structure`]).
+pub fn model_description(definition: &Definition) -> Result<String> {
+    let structure = Structure {
+        outputs: linear_dependencies(definition, Rows::Outputs)?,
+        derivatives: linear_dependencies(definition, Rows::Derivatives)?,
+        initial: initial_dependencies(definition)?,
+    };
+    Ok(document(|w| write(w, definition, &structure)))
 }
 
-fn write(w: &mut XmlWriter, definition: &Definition) -> std::io::Result<()> {
+/// The dependencies the ModelStructure lists.
+struct Structure<'a> {
+    outputs: LinearDependencies,
+    derivatives: LinearDependencies,
+    initial: &'a Dependencies,
+}
+
+fn write(w: &mut XmlWriter, definition: &Definition, structure: &Structure) -> std::io::Result<()> {
     let table = &definition.table;
     let generation_tool = format!("ridefmu {}", env!("CARGO_PKG_VERSION"));
     let event_indicators = table.event_indicators().to_string();
@@ -69,7 +84,7 @@ fn write(w: &mut XmlWriter, definition: &Definition) -> std::io::Result<()> {
             write_categories(w, &LOG_CATEGORIES)?;
             write_default_experiment(w)?;
             write_variables(w, &table.variables)?;
-            write_structure(w, definition)
+            write_structure(w, definition, structure)
         })?;
     Ok(())
 }
@@ -134,20 +149,18 @@ fn write_unknowns(
     Ok(())
 }
 
-fn write_structure(w: &mut XmlWriter, definition: &Definition) -> std::io::Result<()> {
+fn write_structure(w: &mut XmlWriter, definition: &Definition, structure: &Structure) -> std::io::Result<()> {
     let variables = &definition.table.variables;
-    let outputs = linear_dependencies(definition, Rows::Outputs);
-    let derivatives = linear_dependencies(definition, Rows::Derivatives);
+    let Structure { outputs, derivatives, initial } = structure;
     w.create_element("ModelStructure").write_inner_content(|w| {
-        w.create_element("Outputs")
-            .write_inner_content(|w| write_unknowns(w, variables, |v| v.causality == Causality::Output, &outputs))?;
+        w.create_element("Outputs").write_inner_content(|w| write_unknowns(w, variables, |v| v.causality == Causality::Output, outputs))?;
         // The schema wants at least one Unknown in a Derivatives element: none without states.
         if !derivatives.is_empty() {
             w.create_element("Derivatives")
-                .write_inner_content(|w| write_unknowns(w, variables, |v| v.derivative.is_some(), &derivatives))?;
+                .write_inner_content(|w| write_unknowns(w, variables, |v| v.derivative.is_some(), derivatives))?;
         }
         w.create_element("InitialUnknowns").write_inner_content(|w| {
-            for (variable, deps) in initial_dependencies(definition) {
+            for (variable, deps) in initial.iter() {
                 let index = (variable + 1).to_string();
                 let list = indices(deps.iter().copied());
                 w.create_element("Unknown").with_attributes([("index", index.as_str()), ("dependencies", list.as_str())]).write_empty()?;

@@ -5,11 +5,14 @@
 use std::collections::BTreeSet;
 
 use super::{CAPABILITIES, LOG_CATEGORIES, TIME, TYPE_NAMES};
-use crate::fmu::structure::{Kind, Rows, initial_dependencies, linear_dependencies, value_dependencies};
+use crate::fmu::structure::{
+    Dependencies, Kind, LinearDependencies, Rows, ValueDependencies, initial_dependencies, linear_dependencies, value_dependencies,
+};
 use crate::fmu::xml::{
     XmlWriter, causality, document, flag, initial, start, variability, write_categories, write_default_experiment, write_units,
 };
 use crate::fmu::{Causality, Definition, Role, Type, Variability, Variable};
+use ridefmu_core::error::Result;
 use ridefmu_core::si::Unit as SiUnit;
 
 /// What `recommendedIntermediateInputSmoothness` says: the exact step takes inputs that are
@@ -42,8 +45,21 @@ pub fn quantity(unit: SiUnit) -> &'static str {
     }
 }
 
-pub fn model_description(definition: &Definition) -> String {
-    document(|w| write(w, definition))
+/// The modelDescription.xml, or why the model's structure could not be found (see
+/// [`crate::fmu::structure`]).
+pub fn model_description(definition: &Definition) -> Result<String> {
+    let rows = |rows| Ok::<_, ridefmu_core::error::Error>((linear_dependencies(definition, rows)?, value_dependencies(definition, rows)?));
+    let structure =
+        Structure { outputs: rows(Rows::Outputs)?, derivatives: rows(Rows::Derivatives)?, initial: initial_dependencies(definition)? };
+    Ok(document(|w| write(w, definition, &structure)))
+}
+
+/// The dependencies the ModelStructure lists: of the outputs and the state derivatives, on the
+/// states and inputs and on values (see [`value_dependencies`]), and of the initial unknowns.
+struct Structure<'a> {
+    outputs: (LinearDependencies, ValueDependencies),
+    derivatives: (LinearDependencies, ValueDependencies),
+    initial: &'a Dependencies,
 }
 
 /// Whether a variable can be set in Intermediate Update Mode: a continuous input of a unit that
@@ -55,7 +71,7 @@ pub fn intermediate(definition: &Definition, v: &Variable) -> bool {
         && v.variability == Variability::Continuous
 }
 
-fn write(w: &mut XmlWriter, definition: &Definition) -> std::io::Result<()> {
+fn write(w: &mut XmlWriter, definition: &Definition, structure: &Structure) -> std::io::Result<()> {
     let table = &definition.table;
     let generation_tool = format!("ridefmu {}", env!("CARGO_PKG_VERSION"));
     w.create_element("fmiModelDescription")
@@ -115,7 +131,7 @@ fn write(w: &mut XmlWriter, definition: &Definition) -> std::io::Result<()> {
             write_categories(w, &LOG_CATEGORIES)?;
             write_default_experiment(w)?;
             write_variables(w, definition)?;
-            write_structure(w, definition)
+            write_structure(w, definition, structure)
         })?;
     Ok(())
 }
@@ -209,18 +225,18 @@ fn write_unknowns(
     Ok(())
 }
 
-fn write_structure(w: &mut XmlWriter, definition: &Definition) -> std::io::Result<()> {
+fn write_structure(w: &mut XmlWriter, definition: &Definition, structure: &Structure) -> std::io::Result<()> {
     let table = &definition.table;
     let time_vr = table.variables.len();
     let outputs: Vec<usize> = (0..time_vr).filter(|&v| table.variables[v].causality == Causality::Output).collect();
     let derivatives: Vec<usize> =
         (0..table.states.len()).map(|j| table.with_role(Role::Derivative(j)).expect("every state has a derivative")).collect();
     w.create_element("ModelStructure").write_inner_content(|w| {
-        let rows = [(Rows::Outputs, "Output", &outputs), (Rows::Derivatives, "ContinuousStateDerivative", &derivatives)];
-        for (rows, element, unknowns) in rows {
-            write_unknowns(w, element, unknowns, &linear_dependencies(definition, rows), &value_dependencies(definition, rows), time_vr)?;
+        let rows = [(&structure.outputs, "Output", &outputs), (&structure.derivatives, "ContinuousStateDerivative", &derivatives)];
+        for ((linear, values), element, unknowns) in rows {
+            write_unknowns(w, element, unknowns, linear, values, time_vr)?;
         }
-        for (variable, deps) in initial_dependencies(definition) {
+        for (variable, deps) in structure.initial {
             let vr = variable.to_string();
             let list = deps.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" ");
             w.create_element("InitialUnknown")

@@ -20,7 +20,7 @@ pub struct Definition {
     resources: Option<PathBuf>,
     /// The initial unknowns' dependencies, found once for both editions' descriptions (see
     /// [`super::structure::initial_dependencies`]).
-    pub(crate) initial: Arc<OnceLock<super::structure::Dependencies>>,
+    pub(crate) initial: Arc<OnceLock<Result<super::structure::Dependencies>>>,
 }
 
 #[derive(Clone)]

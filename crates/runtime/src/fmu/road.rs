@@ -293,7 +293,7 @@ impl Road {
             let r = &self.reals;
             let profile = match self.integers[PROFILE] {
                 1 => Profile::Harmonic { amplitude: r[AMPLITUDE], wavelength: r[WAVELENGTH] },
-                2 => {
+                2 if self.random_misfit().is_none() => {
                     let (left, right) = self.synthesis().profiles();
                     Profile::Sampled { left, right }
                 }
@@ -334,6 +334,29 @@ impl Road {
 
     /// The largest grid the random road may have: 2^24 samples, 128 MiB per track.
     const MAX_POINTS: usize = 1 << 24;
+
+    /// Why the random road's parameters do not fit together, if they do not.
+    fn random_misfit(&self) -> Option<String> {
+        let r = &self.reals;
+        if r[N_MIN] >= r[N_MAX] {
+            return Some(format!("iso8608.nMin = {} must be below iso8608.nMax = {}", r[N_MIN], r[N_MAX]));
+        }
+        if r[N_MAX] * r[SPACING] >= 0.5 {
+            return Some(format!(
+                "iso8608.nMax = {} cycles/m needs iso8608.spacing below {} m (two samples per wavelength), not {}",
+                r[N_MAX],
+                0.5 / r[N_MAX],
+                r[SPACING]
+            ));
+        }
+        let points = (r[LENGTH] / r[SPACING]).ceil();
+        (points > Self::MAX_POINTS as f64).then(|| {
+            format!(
+                "iso8608.length / iso8608.spacing = {points} samples exceeds {}: shorten the road or widen the spacing",
+                Self::MAX_POINTS
+            )
+        })
+    }
 }
 
 impl Unit for Road {
@@ -437,26 +460,10 @@ impl Unit for Road {
 
     /// The checks that involve several parameters, then the profile is built.
     fn initialize(&mut self) -> Result<()> {
-        let r = &self.reals;
-        if self.integers[PROFILE] == 2 {
-            if r[N_MIN] >= r[N_MAX] {
-                return Err(Error::Invalid(format!("iso8608.nMin = {} must be below iso8608.nMax = {}", r[N_MIN], r[N_MAX])));
-            }
-            if r[N_MAX] * r[SPACING] >= 0.5 {
-                return Err(Error::Invalid(format!(
-                    "iso8608.nMax = {} cycles/m needs iso8608.spacing below {} m (two samples per wavelength), not {}",
-                    r[N_MAX],
-                    0.5 / r[N_MAX],
-                    r[SPACING]
-                )));
-            }
-            let points = (r[LENGTH] / r[SPACING]).ceil();
-            if points > Self::MAX_POINTS as f64 {
-                return Err(Error::Invalid(format!(
-                    "iso8608.length / iso8608.spacing = {points} samples exceeds {}: shorten the road or widen the spacing",
-                    Self::MAX_POINTS
-                )));
-            }
+        if self.integers[PROFILE] == 2
+            && let Some(why) = self.random_misfit()
+        {
+            return Err(Error::Invalid(why));
         }
         if self.integers[PROFILE] == 4 && self.measured.is_none() {
             return Err(Error::Invalid("profile = 4 (measured) needs a file: set file to a CSV or OpenCRG file".into()));

@@ -5,6 +5,8 @@
 //! Integer parameters select among behaviours (a road's profile, say): the analysis is repeated
 //! with each of them at every other admissible value, and the dependencies are the union.
 
+use ridefmu_core::error::{Error, Result};
+
 use super::{AnyUnit, Causality, Definition, Known, Role, Start, Type, Unknown};
 
 /// How an output's direct dependency on an input behaves (FMI `dependenciesKind`), from the
@@ -54,9 +56,17 @@ fn integer_settings(definition: &Definition) -> Vec<Vec<(Role, i32)>> {
     settings
 }
 
+/// Why a model cannot be probed at generic values: a model file's car that is not physical
+/// there (its expressions overflow, say), though it is at its defaults.
+fn unprobed(error: Error) -> Error {
+    Error::Invalid(format!(
+        "packaging evaluates the model with every parameter between 0.5 and 1.9 (in its unit) to find which variables depend on which, and there it fails: {error}; make the model physical for such values too (a parameter's expression that overflows or divides by zero)"
+    ))
+}
+
 /// A fresh instance with the Integer parameters of `integers` and every Real parameter at its
 /// generic value of `set`.
-fn generic_unit(definition: &Definition, set: usize, integers: &[(Role, i32)]) -> AnyUnit {
+fn generic_unit(definition: &Definition, set: usize, integers: &[(Role, i32)]) -> Result<AnyUnit> {
     let mut unit = definition.instantiate();
     if !integers.is_empty() {
         unit.set_integers(integers).expect("admissible Integer values");
@@ -70,8 +80,8 @@ fn generic_unit(definition: &Definition, set: usize, integers: &[(Role, i32)]) -
             _ => None,
         })
         .collect();
-    unit.set_reals(&changes).expect("generic parameters are physical");
-    unit
+    unit.set_reals(&changes).map_err(unprobed)?;
+    Ok(unit)
 }
 
 /// Which rows of the linear model a dependency list is for.
@@ -87,7 +97,7 @@ pub enum Rows {
 /// `(variable index, kind)` in ascending variable order. The partials are taken at two generic
 /// parameter sets and, for the first, at two generic states and inputs: a partial that moves
 /// with the state or inputs is a nonlinear dependency.
-pub fn linear_dependencies(definition: &Definition, rows: Rows) -> Vec<Vec<(usize, Kind)>> {
+pub fn linear_dependencies(definition: &Definition, rows: Rows) -> Result<LinearDependencies> {
     let table = &definition.table;
     let knowns: Vec<(usize, Known)> = (0..table.states.len())
         .map(|j| (table.states[j], Known::State(j)))
@@ -102,35 +112,38 @@ pub fn linear_dependencies(definition: &Definition, rows: Rows) -> Vec<Vec<(usiz
     };
     // A unit at generic states and inputs of set `at`, input `moved` taken from set `at + 1`.
     let unit_at = |set: usize, at: usize, integers: &[(Role, i32)], moved: Option<usize>| {
-        let mut unit = generic_unit(definition, set, integers);
+        let mut unit = generic_unit(definition, set, integers)?;
         let x: Vec<f64> = (0..table.states.len()).map(|j| generic(j, at)).collect();
-        unit.set_states(&x).expect("generic states are finite");
+        unit.set_states(&x).map_err(unprobed)?;
         let inputs: Vec<(Role, f64)> = (0..table.count(Causality::Input))
             .map(|i| (Role::Input(i), unit.generic(Role::Input(i), generic(i, at + usize::from(moved == Some(i))))))
             .collect();
-        unit.set_reals(&inputs).expect("generic inputs are admissible");
-        unit
+        unit.set_reals(&inputs).map_err(unprobed)?;
+        Ok::<_, Error>(unit)
     };
-    let matrix = |set: usize, at: usize, integers: &[(Role, i32)]| {
-        let mut unit = unit_at(set, at, integers, None);
-        unknowns.iter().map(|&u| knowns.iter().map(|&(_, k)| unit.partial(u, k)).collect::<Vec<f64>>()).collect::<Vec<_>>()
+    let matrix = |set: usize, at: usize, integers: &[(Role, i32)]| -> Result<Vec<Vec<f64>>> {
+        let mut unit = unit_at(set, at, integers, None)?;
+        Ok(unknowns.iter().map(|&u| knowns.iter().map(|&(_, k)| unit.partial(u, k)).collect::<Vec<f64>>()).collect())
     };
     // Whether moving one input alone moves an output: a law that switches on an input's sign
     // (a semi-active damper) depends on it where its partial is 0 on both sides.
-    let jumps = |integers: &[(Role, i32)]| -> Vec<Vec<bool>> {
+    let jumps = |integers: &[(Role, i32)]| -> Result<Vec<Vec<bool>>> {
         let outputs = |unit: &mut AnyUnit| -> Vec<u64> { (0..unknowns.len()).map(|o| unit.output(o).to_bits()).collect() };
-        let base = outputs(&mut unit_at(0, 3, integers, None));
+        let base = outputs(&mut unit_at(0, 3, integers, None)?);
         let moved: Vec<Option<Vec<u64>>> = knowns
             .iter()
-            .map(|&(_, k)| if let Known::Input(i) = k { Some(outputs(&mut unit_at(0, 3, integers, Some(i)))) } else { None })
-            .collect();
-        (0..unknowns.len()).map(|r| moved.iter().map(|m| m.as_ref().is_some_and(|m| m[r] != base[r])).collect()).collect()
+            .map(|&(_, k)| match k {
+                Known::Input(i) => unit_at(0, 3, integers, Some(i)).map(|mut unit| Some(outputs(&mut unit))),
+                Known::State(_) => Ok(None),
+            })
+            .collect::<Result<_>>()?;
+        Ok((0..unknowns.len()).map(|r| moved.iter().map(|m| m.as_ref().is_some_and(|m| m[r] != base[r])).collect()).collect())
     };
     let mut found: Vec<Vec<Option<Kind>>> = vec![vec![None; knowns.len()]; unknowns.len()];
     for integers in integer_settings(definition) {
-        let (base, moved, other) = (matrix(0, 3, &integers), matrix(0, 4, &integers), matrix(1, 3, &integers));
+        let (base, moved, other) = (matrix(0, 3, &integers)?, matrix(0, 4, &integers)?, matrix(1, 3, &integers)?);
         let jumped = match rows {
-            Rows::Outputs => jumps(&integers),
+            Rows::Outputs => jumps(&integers)?,
             Rows::Derivatives => vec![vec![false; knowns.len()]; unknowns.len()],
         };
         for (r, row) in found.iter_mut().enumerate() {
@@ -150,20 +163,20 @@ pub fn linear_dependencies(definition: &Definition, rows: Rows) -> Vec<Vec<(usiz
             }
         }
     }
-    found
+    Ok(found
         .into_iter()
         .map(|row| {
             let mut deps: Vec<(usize, Kind)> = knowns.iter().zip(row).filter_map(|(&(v, _), kind)| kind.map(|k| (v, k))).collect();
             deps.sort_by_key(|d| d.0);
             deps
         })
-        .collect()
+        .collect())
 }
 
 /// The knowns whose value, not only their Jacobian entry, moves an output or state derivative
 /// at generic states and inputs: the Real parameters it depends on (in variable order), and
 /// whether it depends on time itself. FMI 3.0 lists these among the dependencies too.
-pub fn value_dependencies(definition: &Definition, rows: Rows) -> Vec<(Vec<usize>, bool)> {
+pub fn value_dependencies(definition: &Definition, rows: Rows) -> Result<ValueDependencies> {
     let table = &definition.table;
     let parameters: Vec<usize> = (0..table.variables.len())
         .filter(|&v| table.slots[v].ty == Type::Real && table.variables[v].causality == Causality::Parameter)
@@ -179,31 +192,31 @@ pub fn value_dependencies(definition: &Definition, rows: Rows) -> Vec<(Vec<usize
     };
     let states: Vec<f64> = (0..table.states.len()).map(|j| generic(j, 4)).collect();
     let at = |g: &[f64]| -> Vec<f64> { parameters.iter().zip(g).map(|(&v, &g)| probe.generic(table.slots[v].role, g)).collect() };
-    let values = |integers: &[(Role, i32)], values: &[f64], set: usize, time: f64| -> Vec<u64> {
+    let values = |integers: &[(Role, i32)], values: &[f64], set: usize, time: f64| -> Result<Vec<u64>> {
         let mut unit = definition.instantiate();
         if !integers.is_empty() {
             unit.set_integers(integers).expect("admissible Integer values");
         }
         let changes: Vec<(Role, f64)> = parameters.iter().zip(values).map(|(&v, &x)| (table.slots[v].role, x)).chain(inputs(set)).collect();
-        unit.set_reals(&changes).expect("generic values are physical");
-        unit.set_states(&states).expect("generic states are finite");
+        unit.set_reals(&changes).map_err(unprobed)?;
+        unit.set_states(&states).map_err(unprobed)?;
         unit.set_time(time);
-        unknowns.iter().map(|&role| unit.real(role).to_bits()).collect()
+        Ok(unknowns.iter().map(|&role| unit.real(role).to_bits()).collect())
     };
     let mut dependencies: Vec<(Vec<usize>, bool)> = vec![(Vec::new(), false); unknowns.len()];
     // The union over the behaviours the Integer parameters select, as for the linear ones.
     for (integers, set) in integer_settings(definition).into_iter().flat_map(|i| GENERIC_SETS.map(|set| (i.clone(), set))) {
         let numbers: Vec<f64> = parameters.iter().map(|&v| generic(v, set)).collect();
         let base = at(&numbers);
-        let reference = values(&integers, &base, set + 1, 0.5);
-        let later = values(&integers, &base, set + 1, 1.75);
+        let reference = values(&integers, &base, set + 1, 0.5)?;
+        let later = values(&integers, &base, set + 1, 1.75)?;
         for (deps, (a, b)) in dependencies.iter_mut().zip(reference.iter().zip(&later)) {
             deps.1 |= a != b;
         }
         for (k, &parameter) in parameters.iter().enumerate() {
             let mut perturbed = numbers.clone();
             perturbed[k] *= 1.25;
-            for (deps, (a, b)) in dependencies.iter_mut().zip(reference.iter().zip(values(&integers, &at(&perturbed), set + 1, 0.5))) {
+            for (deps, (a, b)) in dependencies.iter_mut().zip(reference.iter().zip(values(&integers, &at(&perturbed), set + 1, 0.5)?)) {
                 if *a != b && !deps.0.contains(&parameter) {
                     deps.0.push(parameter);
                 }
@@ -213,11 +226,18 @@ pub fn value_dependencies(definition: &Definition, rows: Rows) -> Vec<(Vec<usize
     for deps in &mut dependencies {
         deps.0.sort();
     }
-    dependencies
+    Ok(dependencies)
 }
 
 /// Per unknown (a variable index), the knowns it depends on.
 pub type Dependencies = Vec<(usize, Vec<usize>)>;
+
+/// Per output or state derivative, its `(known, kind)` dependencies ([`linear_dependencies`]).
+pub type LinearDependencies = Vec<Vec<(usize, Kind)>>;
+
+/// Per output or state derivative, the parameters it depends on and whether on time
+/// ([`value_dependencies`]).
+pub type ValueDependencies = Vec<(Vec<usize>, bool)>;
 
 /// Whether a variable is an initial unknown: an output, a calculated parameter or a state
 /// derivative.
@@ -229,12 +249,12 @@ pub fn is_initial_unknown(role: Role) -> bool {
 /// and inputs, as variable indices. A String parameter (a file name) has no generic value to
 /// try; it is listed for every initial unknown that depends on another parameter — a superset,
 /// which is what the standard asks of a dependency list.
-pub fn initial_dependencies(definition: &Definition) -> &Dependencies {
-    definition.initial.get_or_init(|| probe_initial_dependencies(definition))
+pub fn initial_dependencies(definition: &Definition) -> Result<&Dependencies> {
+    definition.initial.get_or_init(|| probe_initial_dependencies(definition)).as_ref().map_err(Clone::clone)
 }
 
 /// [`initial_dependencies`], by trying each known's change on fresh instances.
-fn probe_initial_dependencies(definition: &Definition) -> Dependencies {
+fn probe_initial_dependencies(definition: &Definition) -> Result<Dependencies> {
     let table = &definition.table;
     let is_known = |v: usize| matches!(table.variables[v].causality, Causality::Parameter | Causality::Input);
     let reals: Vec<usize> = (0..table.variables.len()).filter(|&v| table.slots[v].ty == Type::Real && is_known(v)).collect();
@@ -242,17 +262,17 @@ fn probe_initial_dependencies(definition: &Definition) -> Dependencies {
     let probe = definition.instantiate();
     let at = |g: &[f64]| -> Vec<f64> { reals.iter().zip(g).map(|(&v, &g)| probe.generic(table.slots[v].role, g)).collect() };
     let unknowns: Vec<usize> = (0..table.variables.len()).filter(|&v| is_initial_unknown(table.slots[v].role)).collect();
-    let instance = |integers: &[(Role, i32)], values: &[f64]| {
+    let instance = |integers: &[(Role, i32)], values: &[f64]| -> Result<AnyUnit> {
         let mut unit = definition.instantiate();
         if !integers.is_empty() {
             unit.set_integers(integers).expect("admissible Integer values");
         }
         let changes: Vec<(Role, f64)> = reals.iter().zip(values).map(|(&v, &x)| (table.slots[v].role, x)).collect();
-        unit.set_reals(&changes).expect("generic values are physical");
-        unit
+        unit.set_reals(&changes).map_err(unprobed)?;
+        Ok(unit)
     };
     let read = |unit: &mut AnyUnit| -> Vec<f64> { unknowns.iter().map(|&v| unit.real(table.slots[v].role)).collect() };
-    let values = |integers: &[(Role, i32)], values: &[f64]| read(&mut instance(integers, values));
+    let values = |integers: &[(Role, i32)], values: &[f64]| instance(integers, values).map(|mut unit| read(&mut unit));
     let mut dependencies: Vec<(usize, Vec<usize>)> = unknowns.iter().map(|&v| (v, Vec::new())).collect();
     let add = |deps: &mut Vec<usize>, known: usize| {
         if !deps.contains(&known) {
@@ -264,8 +284,8 @@ fn probe_initial_dependencies(definition: &Definition) -> Dependencies {
         .flat_map(|i| GENERIC_SETS.map(|set| (i.clone(), reals.iter().map(|&v| generic(v, set)).collect::<Vec<f64>>())))
     {
         let base = at(&numbers);
-        let reference = values(&[], &base);
-        let here = values(&integers, &base);
+        let reference = values(&[], &base)?;
+        let here = values(&integers, &base)?;
         for (known, _) in &integers {
             let v = table.with_role_and_type(*known, Type::Integer).expect("an Integer parameter");
             for (deps, (a, b)) in dependencies.iter_mut().zip(reference.iter().zip(&here)) {
@@ -276,17 +296,17 @@ fn probe_initial_dependencies(definition: &Definition) -> Dependencies {
         }
         // An input or a start value changes no matrix: each is tried on one instance, set and
         // set back, where a parameter needs an instance of its own.
-        let mut unit = instance(&integers, &base);
+        let mut unit = instance(&integers, &base)?;
         for (k, &known) in reals.iter().enumerate() {
             let mut perturbed = numbers.clone();
             perturbed[k] *= 1.25;
             let role = table.slots[known].role;
             let changed = if matches!(role, Role::Parameter(_)) {
-                values(&integers, &at(&perturbed))
+                values(&integers, &at(&perturbed))?
             } else {
-                unit.set_reals(&[(role, probe.generic(role, perturbed[k]))]).expect("generic values are physical");
+                unit.set_reals(&[(role, probe.generic(role, perturbed[k]))]).map_err(unprobed)?;
                 let changed = read(&mut unit);
-                unit.set_reals(&[(role, base[k])]).expect("generic values are physical");
+                unit.set_reals(&[(role, base[k])]).map_err(unprobed)?;
                 changed
             };
             for (deps, (a, b)) in dependencies.iter_mut().zip(here.iter().zip(changed)) {
@@ -302,5 +322,5 @@ fn probe_initial_dependencies(definition: &Definition) -> Dependencies {
         }
         deps.sort();
     }
-    dependencies
+    Ok(dependencies)
 }
