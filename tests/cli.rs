@@ -174,6 +174,7 @@ fn mistakes_and_extreme_values_are_refused_by_name() {
         ("blowup.toml", format!("{quarter}\n[[parameters]]\nname = \"x\"\ndefault = 0.01\nunit = \"1\"\n\n[[points]]\nname = \"seat\"\ngeometry = {{ \"body.z\" = \"1e307 * {}\" }}\n", vec!["x"; 40].join("*"))),
         ("bigseat.toml", format!("{}\n[[points]]\nname = \"seat\"\ngeometry = {{ \"body.z\" = 1e305 }}\n", include_str!("../crates/core/src/models/BicycleCar.toml").replace("name = \"BicycleCar\"", "name = \"BigSeat\""))),
         ("high.csv", "0,1e305\n1000,1e305\n".to_string()),
+        ("squares.csv", "0,1e303\n1000,1e303\n".to_string()),
     ];
     for (name, text) in &files {
         std::fs::write(here.join(name), text).unwrap();
@@ -187,7 +188,7 @@ fn mistakes_and_extreme_values_are_refused_by_name() {
     std::fs::copy(here.join("fmu/Road.fmu"), here.join("stale/Road.fmu")).unwrap();
     std::fs::copy(here.join("fmu/HalfCar.fmu"), here.join("stale/QuarterCar2DOF.fmu")).unwrap();
     let road = ["--road-class", "C", "--speed", "20"];
-    let cases: [(&[&str], &str); 12] = [
+    let cases: [(&[&str], &str); 13] = [
         (&["describe", "--model", "road.toml"], "names the unit Road, which ridefmu ships as it is"),
         (&["frf", "--model", "noroad.toml"], "NoRoad has no roads, whose profiles frf excites by default"),
         (&[&["ride", "--model", "noroad.toml"][..], &road].concat(), "ride drives the car over a road, and NoRoad has no [[roads]]"),
@@ -219,6 +220,10 @@ fn mistakes_and_extreme_values_are_refused_by_name() {
             "overflows double precision",
         ),
         (&["simulate", "QuarterCar2DOF", "--fmu-dir", "fmu", "--road", "file:high.csv", "--duration", "0.01"], "overflow double precision"),
+        (
+            &["simulate", "QuarterCar2DOF", "--fmu-dir", "fmu", "--road", "file:squares.csv", "--duration", "0.01"],
+            "RMS or VDV overflows double precision",
+        ),
         (&["simulate", "QuarterCar2DOF", "--fmu-dir", "stale", "--duration", "0.1"], "is not this ridefmu's QuarterCar2DOF"),
     ];
     for (args, message) in cases {

@@ -517,6 +517,7 @@ impl Recorder {
         if let Some((mut w, path)) = self.csv {
             w.flush().map_err(|e| Error::io(&path, e))?;
         }
+        self.summary.check_finite()?;
         Ok((self.summary, self.traces))
     }
 }

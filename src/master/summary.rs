@@ -201,6 +201,19 @@ impl Summary {
         Ok(())
     }
 
+    /// That every statistic is a number: a sum of squares (or of fourth powers) past double
+    /// precision's range is refused by name, not printed as infinite.
+    pub fn check_finite(&self) -> Result<()> {
+        let exposures = self.exposures.iter().map(|e| (&e.name, e.plain.peak, [e.plain.rms(), e.weighted.rms(), e.fourth_power]));
+        let others = self.outputs.iter().map(|(_, name, _, m)| (name, m.peak, [m.rms(), 0.0, 0.0]));
+        match exposures.chain(others).find(|(_, _, statistics)| !statistics.iter().all(|v| v.is_finite())) {
+            Some((name, peak, _)) => Err(Error::Step(format!(
+                "{name}'s RMS or VDV overflows double precision (its peak is {peak:e}): a road or a parameter far out of scale"
+            ))),
+            None => Ok(()),
+        }
+    }
+
     /// `{"body.a": {"rms", "rms_wk", "peak", "vdv"}, …, "body.pitchAcc": {"rms", "peak"}, …}`.
     pub fn to_json(&self) -> Value {
         let mut map = Map::new();
