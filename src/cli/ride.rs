@@ -221,13 +221,14 @@ pub fn to_json(model: &Model, road: &Road, metrics: &[Metric], method: &str, equ
         }
         map.insert(m.name.clone(), Value::Object(entry));
     }
+    let (tracks, track_width) = road.tracks_json();
     let mut value = json!({
         "model": model.name,
         "linearized": !model.is_linear(),
         "road_class": road.class.to_ascii_uppercase(),
         "speed": road.speed,
-        "tracks": road.tracks_json().0,
-        "track_width": road.tracks_json().1,
+        "tracks": tracks,
+        "track_width": track_width,
         "min_frequency": road.min_frequency,
         "max_frequency": road.max_frequency,
         "band": road.band(),

@@ -102,8 +102,7 @@ impl InterTrack {
         let absolute: Vec<f64> = own.iter().map(|v| relative * PI * v.abs()).collect();
         let integrand = |w: f64| self.spectra(covariance, &c, requests, w).into_iter().map(|(v, _)| v).collect();
         let body = quadrature::integrate_many(integrand, &self.breakpoints, relative, &absolute, max_panels);
-        let x_end = self.limit * self.width / self.speed;
-        let beyond = 2.0 * coherence::isotropic(x_end / (2.0 * PI * self.width), self.width, 2.0) * self.speed / self.width;
+        let beyond = 2.0 * coherence::isotropic(self.limit / (2.0 * PI * self.speed), self.width, 2.0) * self.speed / self.width;
         body.iter()
             .zip(self.spectra(covariance, &c, requests, self.limit))
             .map(|(b, (_, size))| Integral { value: b.value / PI, error: (b.error + size * beyond) / PI })
