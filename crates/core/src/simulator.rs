@@ -260,7 +260,7 @@ impl Simulator {
         finite(value, || format!("start.{}", self.model.states[i].0))?;
         self.start[i] = value;
         self.cells[i] = value;
-        self.derived.moved();
+        self.state_set();
         Ok(())
     }
 
@@ -274,8 +274,16 @@ impl Simulator {
             finite(v, || format!("state {i} ({})", self.model.states[i].0))?;
         }
         self.cells[..x.len()].copy_from_slice(x);
-        self.derived.moved();
+        self.state_set();
         Ok(())
+    }
+
+    /// After the state was written other than by a step.
+    fn state_set(&mut self) {
+        self.derived.moved();
+        if let Some(p) = &mut self.piecewise {
+            p.state_set();
+        }
     }
 
     pub fn input(&self, i: usize) -> f64 {
@@ -431,7 +439,7 @@ impl Simulator {
     fn try_whole_step(&mut self, start: f64, h: f64) -> bool {
         let Some(p) = &mut self.piecewise else { return false };
         let Some((z, ends)) = self.cells.split_at_mut_checked(self.layout.len()) else { return false };
-        if !p.whole_step(z, &self.du, h, ends.as_chunks_mut::<LANES>().0) {
+        if !p.whole_step(z, self.sloped.then_some(&self.du), h, ends.as_chunks_mut::<LANES>().0) {
             self.derived.moved();
             return false;
         }

@@ -4,6 +4,7 @@
 
 use nalgebra::DMatrix;
 
+use super::ROUNDOFF;
 use super::regions::{Law, Part, System};
 use crate::model::Curve;
 
@@ -18,6 +19,8 @@ pub(super) struct Arguments {
     entries: Vec<(usize, f64)>,
     /// Where each argument's entries end.
     ends: Vec<usize>,
+    /// The arguments whose rows read an input: the others are the state's alone.
+    reading_inputs: Vec<usize>,
     /// Per argument `a`: `[low, high]` such that its switches are `a - low` and `high - a`
     /// (the same values as their rows' products), infinite where no switch bounds it.
     pub(super) bounds: Vec<(f64, f64)>,
@@ -26,9 +29,12 @@ pub(super) struct Arguments {
 }
 
 impl Arguments {
-    /// Adds an argument with `row` over `w = [x, u, 1]`, its interval unbounded, its weight
-    /// `weight`.
-    pub(super) fn push(&mut self, row: &[f64], weight: f64) {
+    /// Adds an argument with `row` over `w = [x, u, 1]`, the inputs at `inputs`, its interval
+    /// unbounded, its weight `weight`.
+    pub(super) fn push(&mut self, row: &[f64], inputs: std::ops::Range<usize>, weight: f64) {
+        if row[inputs].iter().any(|x| *x != 0.0) {
+            self.reading_inputs.push(self.ends.len());
+        }
         self.entries.extend(row.iter().copied().enumerate().filter(|(_, x)| *x != 0.0));
         self.ends.push(self.entries.len());
         self.bounds.push((f64::NEG_INFINITY, f64::INFINITY));
@@ -42,6 +48,21 @@ impl Arguments {
         for (value, &end) in values.iter_mut().zip(&self.ends) {
             *value = self.entries[start..end].iter().map(|&(j, x)| x * w[j]).sum();
             start = end;
+        }
+    }
+
+    /// [`Arguments::evaluate`] where `products` hold this region's products at a `w` of the
+    /// same state and other inputs: an argument of the state alone is its cell there (the
+    /// same sum in the same order, so the same bits: the zeros add nothing), the others are
+    /// summed.
+    #[inline]
+    pub(super) fn evaluate_beside(&self, w: &[f64], products: &[f64], cells: &[usize], values: &mut [f64]) {
+        for (value, &cell) in values.iter_mut().zip(cells) {
+            *value = products[cell];
+        }
+        for &k in &self.reading_inputs {
+            let start = if k == 0 { 0 } else { self.ends[k - 1] };
+            values[k] = self.entries[start..self.ends[k]].iter().map(|&(j, x)| x * w[j]).sum();
         }
     }
 
@@ -64,6 +85,9 @@ pub(super) struct Coarse {
     lipschitz: f64,
     /// `‖D⁻¹ B_j‖` per input.
     slopes: Vec<f64>,
+    /// `1 +` a bound of the relative roundoff of [`System::second_derivative_bound`]'s sums,
+    /// square root and products.
+    rounding: f64,
 }
 
 impl Coarse {
@@ -78,20 +102,20 @@ impl Coarse {
             .map(|svd| svd.singular_values.max() + 64.0 * n as f64 * f64::EPSILON * frobenius);
         let lipschitz = spectral.map_or(frobenius, |s| s.min(frobenius)) * (1.0 + 1e-12);
         let slopes = (0..m).map(|j| (0..n).map(|i| (b[(i, j)] / scale[i]).powi(2)).sum::<f64>().sqrt() * (1.0 + 1e-12)).collect();
-        Coarse { inverse_scale: scale.iter().map(|d| 1.0 / d).collect(), lipschitz, slopes }
+        let rounding = 1.0 + ROUNDOFF * (n + m + 4) as f64;
+        Coarse { inverse_scale: scale.iter().map(|d| 1.0 / d).collect(), lipschitz, slopes, rounding }
     }
 }
 
 impl System {
-    /// A bound of `‖D⁻¹ ẍ‖` anywhere on a whole step in this region, from its end: `ẍ(t) =
-    /// e^{A (t - h)} ẍ(h)` (the inputs' second derivative is zero), so `‖D⁻¹ ẍ(t)‖ ≤ e^{ν (h -
-    /// t)} ‖D⁻¹ ẍ(h)‖`, the bound of the module's documentation run backwards from the end; and
-    /// `ẍ = A ẋ + B u̇` makes `‖D⁻¹ ẍ(h)‖ ≤ L ‖D⁻¹ ẋ(h)‖ + Σ_j ‖D⁻¹ B_j‖ |u̇_j|`. `ẋ(h)` is the
-    /// end's velocities, `x[dof..]`, and its accelerations, which the step's products hold at
-    /// `accelerations` (to within their rounding, as every product here). Returned as `‖D⁻¹
-    /// ẋ(h)‖²` and the sum over the slopes, so that the test needs no square root.
+    /// `J`, a bound of `‖D⁻¹ ẍ‖` anywhere on a whole step in this region, from its end: `ẍ(t)
+    /// = e^{A (t - h)} ẍ(h)` (the inputs' second derivative is zero), so `‖D⁻¹ ẍ(t)‖ ≤ e^{ν (h
+    /// - t)} ‖D⁻¹ ẍ(h)‖`, the bound of the module's documentation run backwards from the end;
+    /// and `ẍ = A ẋ + B u̇` makes `‖D⁻¹ ẍ(h)‖ ≤ L ‖D⁻¹ ẋ(h)‖ + Σ_j ‖D⁻¹ B_j‖ |u̇_j|`. `ẋ(h)` is
+    /// the end's velocities, `x[dof..]`, and its accelerations, which the step's products hold
+    /// at `accelerations` (to within their rounding, as every product here).
     #[inline]
-    pub(super) fn second_derivative_terms(&self, x: &[f64], ends: &[f64], accelerations: &[usize], du: Option<&[f64]>) -> (f64, f64) {
+    pub(super) fn second_derivative_bound(&self, x: &[f64], ends: &[f64], accelerations: &[usize], du: Option<&[f64]>) -> f64 {
         let coarse = &self.coarse;
         let dof = accelerations.len();
         let (low, high) = coarse.inverse_scale.split_at(dof);
@@ -99,12 +123,7 @@ impl System {
         let accelerations = accelerations.iter().zip(high).map(|(&k, d)| (ends[k] * d) * (ends[k] * d));
         let squares = velocities.chain(accelerations).sum::<f64>();
         let slopes = du.map_or(0.0, |du| coarse.slopes.iter().zip(du).map(|(c, d)| c * d.abs()).sum::<f64>());
-        (squares, slopes)
-    }
-
-    /// `L`, of [`System::second_derivative_terms`].
-    pub(super) fn lipschitz(&self) -> f64 {
-        self.coarse.lipschitz
+        (coarse.lipschitz * squares.sqrt() + slopes) * coarse.rounding
     }
 }
 
@@ -144,28 +163,17 @@ pub(super) fn cells(outputs: &[Option<usize>], first_own: usize) -> (Vec<usize>,
 
 /// The coarse test: whether every switch, of an argument `a` in `[low, high]` with its values
 /// `start` at a piece's start and in `ends` at `cells` at its end, is at least its reach `r`
-/// times `L ‖D⁻¹ ẋ(h)‖ + Σ_j ‖D⁻¹ B_j‖ |u̇_j|` at both ([`System::second_derivative_terms`]
-/// gives the square of the norm and the sum; `reach` holds `r` and `(r L)²`).
+/// times `J` ([`System::second_derivative_bound`]) at both.
 #[inline]
-pub(super) fn stays_inside(
-    arguments: &Arguments,
-    reach: &[(f64, f64)],
-    start: &[f64],
-    ends: &[f64],
-    cells: &[usize],
-    (squares, slopes): (f64, f64),
-) -> bool {
+pub(super) fn stays_inside(arguments: &Arguments, reach: &[f64], start: &[f64], ends: &[f64], cells: &[usize], j: f64) -> bool {
     let data = arguments.bounds.iter().zip(reach).zip(start).zip(cells);
-    data.into_iter().all(|(((&(low, high), &(r, rl_squared)), &a0), &cell)| {
+    data.into_iter().fold(true, |inside, (((&(low, high), &r), &a0), &cell)| {
         let a1 = ends[cell];
         // The lesser and the greater, a NaN in either place (a comparison with it is false),
-        // where every test below fails it.
+        // where a test below fails it.
         let (least, most) = if a0 < a1 { (a0, a1) } else { (a1, a0) };
-        // Both distances less `r slopes` not negative and their squares at least `(r L)²
-        // squares`.
-        let (need, reach) = (r * slopes, rl_squared * squares);
-        let margins = [least - low - need, high - most - need];
-        margins.iter().fold(true, |inside, &d| inside & (d >= 0.0) & (d * d >= reach))
+        let need = r * j;
+        inside & (least - low >= need) & (high - most >= need)
     })
 }
 
@@ -198,7 +206,8 @@ mod tests {
                         z[n + i] = rising;
                     }
                 }
-                if !p.whole_step(&mut z, &slope, 1e-3, &mut ends) {
+                let sloped = slope.iter().any(|d| *d != 0.0);
+                if !p.whole_step(&mut z, sloped.then_some(&slope), 1e-3, &mut ends) {
                     p.step(&mut z, &slope, 1e-3, &mut ends).expect("a step");
                 }
                 regions.insert(p.region().clone());
@@ -208,6 +217,15 @@ mod tests {
                     let row = system.arguments.row(k, products.ncols());
                     assert!(products.row(cell).iter().eq(&row), "{name}: argument {k} in region {:?}", p.region());
                 }
+                // The next step's start, the inputs moved: its arguments read beside the
+                // products are the rows' sums, bit for bit.
+                let mut w = p.w.clone();
+                w[n..n + m].iter_mut().for_each(|u| *u += 0.37);
+                let (mut beside, mut summed) = (vec![0.0; p.argument_cells.len()], vec![0.0; p.argument_cells.len()]);
+                system.arguments.evaluate_beside(&w, ends.as_flattened(), &p.argument_cells, &mut beside);
+                system.arguments.evaluate(&w, &mut summed);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&beside), bits(&summed), "{name} in region {:?}", p.region());
             }
             assert!(regions.len() > 3, "{name}: the kerb moves the model through {} regions only", regions.len());
         }

@@ -30,12 +30,12 @@ use crate::assembly::element_values;
 use crate::engine::{Discrete, LANES, panels_for};
 use crate::error::{Error, Result};
 use crate::model::{Model, Quantity};
-use crate::si::Unit;
 use crate::simulator::{Known, Unknown, partial_entry};
 use coarse::stays_inside;
 use regions::{Law, Part, Switch, System, Terms, argument_rows, carried};
 
 mod coarse;
+mod indicators;
 mod regions;
 
 /// Per law: the stiffness segment, the damping segment, and 1 in contact (0 lifted off).
@@ -111,12 +111,12 @@ struct Piece {
     /// of its row, what the piece's roundoff in the state can move it by (see
     /// [`Piecewise::verdict`]).
     carry: Vec<Vec<f64>>,
-    /// Per argument of the system (for both its switches), `r_i` and `(r_i L)²` (see
-    /// [`stays_inside`]): `r_i` such that `min(s_i(0), s_i(δ)) ≥ r_i J`, for any `J ≥
+    /// Per argument of the system (for both its switches), `r_i` (see [`stays_inside`]) such
+    /// that `min(s_i(0), s_i(δ)) ≥ r_i J`, for any `J ≥
     /// ‖D⁻¹ ẍ(0)‖`, proves that `s_i` stays at or above zero over the piece: the bound of the
     /// module's documentation with `|w·ẍ(0)| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖`, coarser than the full one
     /// and cheap enough for every step (see [`Piecewise::whole_step`]).
-    reach: Vec<(f64, f64)>,
+    reach: Vec<f64>,
 }
 
 /// The nonlinear part of a running model: its laws, present region and the regions' systems.
@@ -138,6 +138,9 @@ pub struct Piecewise {
     argument_cells: Vec<usize>,
     /// The arguments at the start of a step.
     arguments_at_start: Vec<f64>,
+    /// Whether the products a step was handed last hold the present region's products at `w`,
+    /// whose state is the present one: cleared where anything else moves it.
+    ends_at_w: bool,
     /// How many cells the products take (see [`Piecewise::ends_len`]).
     ends_len: usize,
     region: Region,
@@ -217,6 +220,7 @@ impl Piecewise {
             products,
             accelerations,
             arguments_at_start: vec![0.0; argument_outputs.len()],
+            ends_at_w: false,
             hidden_arguments,
             argument_cells,
             systems: BTreeMap::new(),
@@ -251,7 +255,14 @@ impl Piecewise {
         if region != self.region {
             self.region = region;
             self.recent = None;
+            self.ends_at_w = false;
         }
+    }
+
+    /// The state was set from outside (not stepped): the products no longer hold the
+    /// arguments at the state [`Piecewise::whole_step`] would read them for.
+    pub fn state_set(&mut self) {
+        self.ends_at_w = false;
     }
 
     /// Whether `region` is one of this model's (as restored from a saved state).
@@ -264,66 +275,6 @@ impl Piecewise {
                     && touching <= 1
                     && (touching == 1 || law.static_load.is_some())
             })
-    }
-
-    /// How many event indicators Model Exchange has: one per breakpoint and per lift-off tire.
-    pub fn event_indicators(&self) -> usize {
-        self.laws
-            .iter()
-            .map(|l| {
-                l.stiffness.breakpoints.len() + l.damping.as_ref().map_or(0, |d| d.breakpoints.len()) + usize::from(l.static_load.is_some())
-            })
-            .sum()
-    }
-
-    /// Each event indicator's name, description and unit, in the order of
-    /// [`Piecewise::indicators`].
-    pub fn indicator_names(&self) -> Vec<(String, String, Unit)> {
-        let mut names = Vec::new();
-        for law in &self.laws {
-            let element = &self.model.elements[law.element].name;
-            let parts = [
-                ("stiffness", "extension", "m", Unit::M, Some(&law.stiffness)),
-                ("damping", "extension rate", "m/s", Unit::MPerS, law.damping.as_ref()),
-            ];
-            for (part, argument, symbol, unit, curve) in parts {
-                for (k, b) in curve.into_iter().flat_map(|c| &c.breakpoints).enumerate() {
-                    names.push((
-                        format!("{element}.{part}.kink[{}]", k + 1),
-                        format!("{element}'s {argument} minus its {part} breakpoint {} ({b} {symbol} at the default parameters)", k + 1),
-                        unit,
-                    ));
-                }
-            }
-            if law.static_load.is_some() {
-                names.push((
-                    format!("{element}.contactMargin"),
-                    format!("{element}'s static load minus its force: positive in contact"),
-                    Unit::N,
-                ));
-            }
-        }
-        names
-    }
-
-    /// The event indicators at `z = [x, u]`: each argument minus each of its breakpoints, and
-    /// each lift-off tire's static load minus its force (positive in contact).
-    pub fn indicators(&self, z: &[f64], out: &mut [f64]) {
-        let w = self.widened(z);
-        let mut k = 0;
-        for law in &self.laws {
-            let (e, v) = (dot(&law.extension, &w), dot(&law.rate, &w));
-            for (curve, x) in std::iter::once((&law.stiffness, e)).chain(law.damping.as_ref().map(|d| (d, v))) {
-                for b in &curve.breakpoints {
-                    out[k] = x - b;
-                    k += 1;
-                }
-            }
-            if let Some(load) = law.static_load {
-                out[k] = load - law.force(e, v);
-                k += 1;
-            }
-        }
     }
 
     fn widened(&self, z: &[f64]) -> Vec<f64> {
@@ -345,6 +296,7 @@ impl Piecewise {
     /// [`Piecewise::whole_step`] first: this is the step it did not take.
     pub fn step(&mut self, z: &mut [f64], du: &[f64], h: f64, ends: &mut [[f64; LANES]]) -> Result<()> {
         let (n, m) = (self.states, self.inputs);
+        self.ends_at_w = false;
         self.w[..n + m].copy_from_slice(&z[..n + m]);
         self.w[n + m + 1..].copy_from_slice(du);
         self.slopes[..m].copy_from_slice(du);
@@ -359,15 +311,17 @@ impl Piecewise {
         }
         self.w[n..n + m].copy_from_slice(&z[n..n + m]);
         self.here()?.ends.multiply(&self.w, ends, false);
+        self.ends_at_w = true;
         Ok(())
     }
 
     /// The step in one piece where the coarse bound of [`Piece::reach`] proves it crosses
-    /// nothing: what most steps are, with no search and nothing allocated. Whether it was
-    /// taken (else `z` is unchanged, and `ends` may have been written); it gives what
-    /// [`Piecewise::cover`] gives, whose first piece takes the same test first.
+    /// nothing: what most steps are, with no search and nothing allocated. `du` holds the
+    /// inputs' slopes where any is not zero. Whether it was taken (else `z` is unchanged, and
+    /// `ends` may have been written); it gives what [`Piecewise::cover`] gives, whose first
+    /// piece takes the same test first.
     #[inline]
-    pub fn whole_step(&mut self, z: &mut [f64], du: &[f64], h: f64, ends: &mut [[f64; LANES]]) -> bool {
+    pub fn whole_step(&mut self, z: &mut [f64], du: Option<&[f64]>, h: f64, ends: &mut [[f64; LANES]]) -> bool {
         let Some(recent) = &self.recent else { return false };
         if recent.key != h.to_bits() {
             return false;
@@ -375,32 +329,40 @@ impl Piecewise {
         let (n, m) = (self.states, self.inputs);
         let (system, piece) = (&recent.system, &recent.piece);
         let w = &mut self.w;
-        w[..n + m].copy_from_slice(&z[..n + m]);
-        system.arguments.evaluate(w, &mut self.arguments_at_start);
-        let sloped = du.iter().any(|d| *d != 0.0);
-        if sloped {
+        // After a step the products hold most of the arguments at its end, which is this
+        // step's start where nothing but the inputs moved since (see [`Piecewise::state_set`]).
+        let beside = std::mem::take(&mut self.ends_at_w);
+        w[n..n + m].copy_from_slice(&z[n..n + m]);
+        if beside {
+            system.arguments.evaluate_beside(w, ends.as_flattened(), &self.argument_cells, &mut self.arguments_at_start);
+        } else {
+            w[..n].copy_from_slice(&z[..n]);
+            system.arguments.evaluate(w, &mut self.arguments_at_start);
+        }
+        if let Some(du) = du {
             self.slopes[..m].copy_from_slice(du);
         }
         // With the inputs held, the ends at the new state come with the step.
-        let then = (!sloped).then_some((&system.ends, &mut *ends));
-        if !piece.discrete.advance(w, sloped.then_some(&self.slopes), &mut self.scratch, then) {
+        let then = du.is_none().then_some((&system.ends, &mut *ends));
+        if !piece.discrete.advance(w, du.is_some().then_some(&self.slopes), &mut self.scratch, then) {
             return false;
         }
-        if sloped {
+        if let Some(du) = du {
             for i in 0..m {
                 w[n + i] = z[n + i] + du[i] * h;
             }
             system.ends.multiply(w, ends, false);
         }
         let ends = ends.as_flattened();
-        let second = system.second_derivative_terms(w, ends, &self.accelerations, sloped.then_some(du));
-        if !stays_inside(&system.arguments, &piece.reach, &self.arguments_at_start, ends, &self.argument_cells, second) {
+        let j = system.second_derivative_bound(w, ends, &self.accelerations, du);
+        if !stays_inside(&system.arguments, &piece.reach, &self.arguments_at_start, ends, &self.argument_cells, j) {
             return false;
         }
         z[..n].copy_from_slice(&w[..n]);
-        if sloped {
+        if du.is_some() {
             z[n..n + m].copy_from_slice(&w[n..n + m]);
         }
+        self.ends_at_w = true;
         true
     }
 
@@ -510,8 +472,8 @@ impl Piecewise {
         system.ends.multiply(&self.next, &mut self.ends_scratch, false);
         let ends = self.ends_scratch.as_flattened();
         let du = sloped.then_some(&self.slopes[..self.inputs]);
-        let second = system.second_derivative_terms(&self.next, ends, &self.accelerations, du);
-        stays_inside(&system.arguments, &piece.reach, &self.arguments_at_start, ends, &self.argument_cells, second)
+        let j = system.second_derivative_bound(&self.next, ends, &self.accelerations, du);
+        stays_inside(&system.arguments, &piece.reach, &self.arguments_at_start, ends, &self.argument_cells, j)
     }
 
     /// Whether no switching function of `system` reaches zero over the piece from `self.w` to
@@ -582,7 +544,7 @@ impl Piecewise {
         // `|s''| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖ (1 + growth)` (with its roundoff), and the chord's least
         // value less `|s''| δ² / 8`.
         let coarse = (1.0 + bound.growth) * (1.0 + 4.0 * ROUNDOFF) * bound.half_square / 4.0;
-        let reach = system.arguments.weights.iter().map(|w| (w * coarse, (w * coarse * system.lipschitz()).powi(2))).collect();
+        let reach = system.arguments.weights.iter().map(|w| w * coarse).collect();
         let (n, m) = (self.states, self.inputs);
         let mut magnitudes = DMatrix::zeros(n, n + 2 * m + 1);
         let (phi, gamma) = discrete.matrices();
@@ -600,10 +562,12 @@ impl Piecewise {
 
     /// The ends in the region `z = [x, u]` lies in (as [`Piecewise::step`] writes them).
     pub fn ends(&mut self, z: &[f64], ends: &mut [[f64; LANES]]) -> Result<()> {
+        self.ends_at_w = false;
         self.locate(z)?;
         let (n, m) = (self.states, self.inputs);
         self.w[..n + m].copy_from_slice(&z[..n + m]);
         self.here()?.ends.multiply(&self.w, ends, false);
+        self.ends_at_w = true;
         Ok(())
     }
 

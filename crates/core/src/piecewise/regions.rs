@@ -297,7 +297,7 @@ impl Piecewise {
         let mut argument = |row: &[f64], arguments: &mut Arguments| {
             let mut row = row.to_vec();
             row[n + m] = 0.0;
-            arguments.push(&row, weight_of(&row));
+            arguments.push(&row, n..n + m, weight_of(&row));
             rows.push(row);
         };
         for (l, law) in self.laws.iter().enumerate() {
