@@ -283,6 +283,22 @@ class Model:
         opts = {"road_class": road_class, "speed": speed, "white": white, **options}
         return _one(self._argv("ride", *_options(opts), "--json"))
 
+    def optimize(self, vary: Mapping[str, Tuple[float, float]], minimize: str = "comfort",
+                 subject_to: Optional[Mapping[str, float]] = None, road_class: str = "C", speed: Union[float, str] = 13.89,
+                 **options: Any) -> Dict[str, Any]:
+        """The design that minimizes ``minimize`` with each criterion of ``subject_to`` at most
+        its limit (``ridefmu optimize``): ``vary`` maps parameter names (a ``*`` ties every
+        parameter it matches) to ``(low, high)``; criteria are comfort, holding, travel or a
+        sweep's metric column. The command's JSON: the design, its criteria and metrics, whether
+        every limit holds."""
+        opts = {"road_class": road_class, "speed": speed, "minimize": minimize, **options}
+        argv = self._argv("optimize", *_options(opts), "--json")
+        for name, (low, high) in vary.items():
+            argv += ["--vary", f"{name}={_number(low)}..{_number(high)}"]
+        for name, limit in (subject_to or {}).items():
+            argv += ["--subject-to", f"{name}<={_number(limit)}"]
+        return _one(argv)
+
     def harmonic(self, wavelength: float, speed: Union[float, str], duration: float = 10.0, step: float = 0.001,
                  **options: Any) -> pd.DataFrame:
         """The response to a sinusoidal road from rest, run through the packaged FMU

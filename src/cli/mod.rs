@@ -7,6 +7,7 @@ pub mod describe;
 pub mod frf;
 pub mod harmonic;
 pub mod modes;
+pub mod optimize;
 pub mod package;
 pub mod plot;
 pub mod random;
@@ -69,6 +70,13 @@ pub enum Command {
         after_help = "Example:\n  ridefmu sweep QuarterCar2DOF --road-class C --speed 50km/h --vary suspension.damping=500..3000 --grid 20"
     )]
     Sweep(sweep::SweepArgs),
+    /// The design that minimizes one ride criterion (comfort, road holding, travel, or any
+    /// metric) with others held under limits, over ranges of parameters: a Latin-hypercube start
+    /// refined by COBYLA.
+    #[command(
+        after_help = "Example:\n  ridefmu optimize QuarterCar2DOF --road-class C --speed 80km/h --minimize comfort --subject-to holding<=1500 --vary suspension.damping=300..6000 --vary suspension.stiffness=8000..40000"
+    )]
+    Optimize(optimize::OptimizeArgs),
     /// Drive a car over a road: the packaged Road and car FMUs co-simulated through their C
     /// API, with a CSV of every output, a figure and a ride summary (RMS, Wk-weighted RMS, peak
     /// and VDV of body.a, RMS deflections and tire loads, lift-offs).
@@ -102,6 +110,7 @@ impl Command {
             Command::Random(a) => a.run(),
             Command::Ride(a) => a.run(),
             Command::Sweep(a) => a.run(),
+            Command::Optimize(a) => a.run(),
             Command::Simulate(a) => a.run(),
             Command::Compare(a) => a.run(),
             Command::Report(a) => a.run(),

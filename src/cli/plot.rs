@@ -224,10 +224,21 @@ pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, series: &[S
     root.present().map_err(|e| failed(path, e))
 }
 
-/// A sweep's designs in the plane of comfort (x) and road holding (y), coloured by suspension
-/// travel (blue small to red large), the Pareto front ringed in black. Past 20 000 designs an
-/// even subsample is drawn (the front always whole), so the file stays small.
-pub fn carpet(path: &Path, title: &str, objectives: &[Option<[f64; 3]>], on_front: &[bool]) -> Result<(), String> {
+/// A tick label in plain decimals, as many as ticks `span / 8` apart need to differ.
+fn plain(v: f64, span: f64) -> String {
+    let step = if span > 0.0 { span / 8.0 } else { v.abs().max(f64::MIN_POSITIVE) };
+    let decimals = (-step.log10()).ceil().clamp(0.0, 12.0) as usize;
+    let text = format!("{v:.decimals$}");
+    // "-0.00" reads 0.
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') { "0".into() } else { text }
+}
+
+/// The carpet plot of a sweep: comfort against road holding, each design a dot coloured by
+/// its suspension travel (blue small to red large, the colour bar beside the axes, in mm), the
+/// Pareto front of the objectives `weighed` ringed, and the legend under the axes, off the
+/// data. Past 20 000 designs an even subsample is drawn (the front always whole), so the file
+/// stays small.
+pub fn carpet(path: &Path, title: &str, objectives: &[Option<[f64; 3]>], on_front: &[bool], weighed: &str) -> Result<(), String> {
     let finite: Vec<(usize, [f64; 3])> =
         objectives.iter().enumerate().filter_map(|(i, o)| o.filter(|o| o.iter().all(|v| v.is_finite())).map(|o| (i, o))).collect();
     let stride = finite.len().div_ceil(20_000).max(1);
@@ -235,14 +246,24 @@ pub fn carpet(path: &Path, title: &str, objectives: &[Option<[f64; 3]>], on_fron
         finite.iter().enumerate().filter(|(k, (i, _))| k % stride == 0 || on_front[*i]).map(|(_, p)| p).collect();
     let (x0, x1) = range(finite.iter().map(|(_, o)| o[0]));
     let (y0, y1) = range(finite.iter().map(|(_, o)| o[1]));
-    // The colour spans the travel itself, unpadded, so the legend's ends are designs'.
-    let (t0, t1) = finite.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, o)| (lo.min(o[2]), hi.max(o[2])));
-    let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
+    // The colour spans the travel itself (mm), unpadded, so the bar's ends are designs'.
+    let (t0, t1) = finite.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, o)| (lo.min(1e3 * o[2]), hi.max(1e3 * o[2])));
+    let (t0, t1) = if t0 < t1 {
+        (t0, t1)
+    } else if t0.is_finite() {
+        (t0 - 0.5, t0 + 0.5)
+    } else {
+        (0.0, 1.0)
+    };
+    let colour = |t: f64| HSLColor(0.66 * (1.0 - ((t - t0) / (t1 - t0)).clamp(0.0, 1.0)), 0.85, 0.45);
+    let root = SVGBackend::new(path, (1000, 760)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| failed(path, e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
+    let root = root.titled(title, ("sans-serif", 20)).map_err(|e| failed(path, e))?;
+    let (left, bar_area) = root.split_horizontally(860);
+    let (axes, legend) = left.split_vertically(640);
+    let mut chart = ChartBuilder::on(&axes)
         .margin(16)
-        .x_label_area_size(40)
+        .x_label_area_size(48)
         .y_label_area_size(80)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(|e| failed(path, e))?;
@@ -250,27 +271,51 @@ pub fn carpet(path: &Path, title: &str, objectives: &[Option<[f64; 3]>], on_fron
         .configure_mesh()
         .x_desc("comfort: Wk-weighted RMS acceleration (m/s²)")
         .y_desc("road holding: dynamic tire load RMS (N)")
-        .x_label_formatter(&|v| tick(*v, x1 - x0))
-        .y_label_formatter(&|v| tick(*v, y1 - y0))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 15))
+        .x_label_formatter(&|v| plain(*v, x1 - x0))
+        .y_label_formatter(&|v| plain(*v, y1 - y0))
         .draw()
         .map_err(|e| failed(path, e))?;
-    let colour = |t: f64| HSLColor(0.66 * (1.0 - ((t - t0) / (t1 - t0).max(f64::MIN_POSITIVE)).clamp(0.0, 1.0)), 0.85, 0.45);
-    chart
-        .draw_series(drawn.iter().map(|(_, o)| Circle::new((o[0], o[1]), 2, colour(o[2]).filled())))
-        .map_err(|e| failed(path, e))?
-        .label(format!("design, coloured by suspension travel RMS {} (blue) to {} m (red)", sci(t0, 2), sci(t1, 2)))
-        .legend(|(x, y)| Circle::new((x + 10, y), 3, HSLColor(0.33, 0.85, 0.45).filled()));
+    chart.draw_series(drawn.iter().map(|(_, o)| Circle::new((o[0], o[1]), 2, colour(1e3 * o[2]).filled()))).map_err(|e| failed(path, e))?;
     chart
         .draw_series(drawn.iter().filter(|(i, _)| on_front[*i]).map(|(_, o)| Circle::new((o[0], o[1]), 4, BLACK.stroke_width(1))))
-        .map_err(|e| failed(path, e))?
-        .label("Pareto front (comfort, road holding, travel)")
-        .legend(|(x, y)| Circle::new((x + 10, y), 4, BLACK.stroke_width(1)));
-    let mut labels = chart.configure_series_labels();
-    labels
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
+        .map_err(|e| failed(path, e))?;
+    // The legend, under the axes.
+    let text = ("sans-serif", 15).into_font();
+    let labels =
+        ["a design, coloured by its suspension travel RMS (bar on the right)".to_string(), format!("on the Pareto front of {weighed}")];
+    for (k, label) in labels.iter().enumerate() {
+        let (x, y) = (110, 24 + 28 * k as i32);
+        let marker = if k == 0 {
+            Circle::new((x, y), 3, HSLColor(0.33, 0.85, 0.45).filled())
+        } else {
+            Circle::new((x, y), 4, BLACK.stroke_width(1))
+        };
+        legend.draw(&marker).map_err(|e| failed(path, e))?;
+        legend.draw(&Text::new(label.as_str(), (x + 14, y - 8), text.clone())).map_err(|e| failed(path, e))?;
+    }
+    // The colour bar: the travel from blue to red.
+    let mut bar = ChartBuilder::on(&bar_area.margin(16, 58, 8, 56))
+        .y_label_area_size(0)
+        .right_y_label_area_size(56)
+        .build_cartesian_2d(0.0..1.0, t0..t1)
+        .map_err(|e| failed(path, e))?;
+    bar.configure_mesh()
+        .disable_x_mesh()
+        .disable_y_mesh()
+        .disable_x_axis()
+        .y_desc("suspension travel RMS (mm)")
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 15))
+        .y_label_formatter(&|v| plain(*v, t1 - t0))
         .draw()
         .map_err(|e| failed(path, e))?;
+    let slices = 100;
+    bar.draw_series((0..slices).map(|k| {
+        let (a, b) = (t0 + (t1 - t0) * k as f64 / slices as f64, t0 + (t1 - t0) * (k + 1) as f64 / slices as f64);
+        Rectangle::new([(0.0, a), (1.0, b)], colour(0.5 * (a + b)).filled())
+    }))
+    .map_err(|e| failed(path, e))?;
     root.present().map_err(|e| failed(path, e))
 }

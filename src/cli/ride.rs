@@ -15,7 +15,7 @@ use ridefmu_core::model::Model;
 use ridefmu_core::road::Tracks;
 use serde_json::{Map, Value, json};
 
-use super::shared::{Common, ModelArgs, RoadArgs};
+use super::shared::{Common, ModelArgs, RoadArgs, SeatArg};
 
 #[derive(Args)]
 pub struct RideArgs {
@@ -23,10 +23,8 @@ pub struct RideArgs {
     model: ModelArgs,
     #[command(flatten)]
     road: RoadArgs,
-    /// The driver's position on the body, m ahead of and m left of the centre of gravity,
-    /// where ISO 2631-1's comfort value is taken (as driver.a).
-    #[arg(long, value_name = "X,Y", default_value = "0.4,0.35")]
-    seat: String,
+    #[command(flatten)]
+    seat: SeatArg,
     /// Close every corner's actuator by an ideal linear law (gain --set
     /// controller.skyhook.damping=... or controller.groundhook.damping=...).
     #[arg(long, value_parser = ["skyhook", "groundhook"])]
@@ -50,8 +48,7 @@ impl RideArgs {
         };
         let parameters = self.common.parameters(&car)?;
         let road = self.road.road(car.track_width(&parameters))?;
-        let (x, y) = args::point("--seat", &self.seat)?;
-        let model = ride::with_driver(&car, x, y)?;
+        let model = self.seat.on(&car)?;
         if self.equivalent && model.is_linear() {
             return Err(Error::Invalid(format!("{} is linear: --equivalent linearizes nonlinear elements, and it has none", model.name)));
         }
@@ -65,6 +62,8 @@ pub struct Road {
     pub tracks: Tracks,
     pub min_frequency: Option<f64>,
     pub max_frequency: Option<f64>,
+    /// Which ends are ISO 8608's (in cycles/m, so in Hz they move with the speed).
+    pub iso_ends: (bool, bool),
 }
 
 impl Road {
@@ -72,7 +71,8 @@ impl Road {
     /// (Hz) in its place; `white` leaves the other ends at 0 and infinity.
     pub fn new(class: String, speed: f64, tracks: Tracks, white: bool, min_frequency: Option<f64>, max_frequency: Option<f64>) -> Road {
         let (lo, hi) = if white { (None, None) } else { (Some(ride::iso_band(speed).0), Some(ride::iso_band(speed).1)) };
-        Road { class, speed, tracks, min_frequency: min_frequency.or(lo), max_frequency: max_frequency.or(hi) }
+        let iso_ends = (!white && min_frequency.is_none(), !white && max_frequency.is_none());
+        Road { class, speed, tracks, min_frequency: min_frequency.or(lo), max_frequency: max_frequency.or(hi), iso_ends }
     }
 
     /// How the tracks relate, in words after a comma, on a model with more than one (empty

@@ -57,6 +57,23 @@ impl SpeedArg {
     }
 }
 
+/// Where the driver sits: `ride`, `sweep` and `optimize` add the point `driver` there.
+#[derive(Args)]
+pub struct SeatArg {
+    /// The driver's position on the body, m ahead of and m left of the centre of gravity,
+    /// where ISO 2631-1's comfort value is taken (as driver.a).
+    #[arg(long, value_name = "X,Y", default_value = "0.4,0.35")]
+    seat: String,
+}
+
+impl SeatArg {
+    /// `model` with the driver's seat.
+    pub fn on(&self, model: &ridefmu_core::model::Model) -> Result<ridefmu_core::model::Model> {
+        let (x, y) = args::point("--seat", &self.seat)?;
+        ridefmu_core::analysis::ride::with_driver(model, x, y)
+    }
+}
+
 /// Options every analysis takes.
 #[derive(Args)]
 pub struct Common {

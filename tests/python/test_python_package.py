@@ -76,6 +76,8 @@ def test_every_analysis_gives_the_command_lines_numbers_bit_for_bit(installed, t
         h = car.harmonic(wavelength=6, speed=13.89, duration=0.5)
         run = nonlinear.simulate(road="bump", speed=10.0, duration=1.0)
         designs = ridefmu.sweep(car, vary={{"suspension.damping": (500, 3000)}}, grid=4, road_class="C", speed=80 / 3.6)
+        best = car.optimize(vary={{"suspension.stiffness": (8000, 40000)}}, subject_to={{"holding": 2400}}, road_class="C",
+                            speed=80 / 3.6)
         print(json.dumps({{
             "models": ridefmu.models(),
             "parameters": car.parameters,
@@ -89,6 +91,7 @@ def test_every_analysis_gives_the_command_lines_numbers_bit_for_bit(installed, t
             "steady": h.attrs["steady_state"]["body.a"],
             "simulate_summary": run.attrs["summary"], "simulate_rows": len(run), "bumpstop": run["bumpstop.force"].max(),
             "sweep": designs.to_dict(orient="list"),
+            "optimize": {{k: v for k, v in best.items() if k != "seconds"}},
         }}))
     """)
     damped = ["QuarterCar2DOF", "--set", "suspension.damping=1500.0"]
@@ -112,6 +115,9 @@ def test_every_analysis_gives_the_command_lines_numbers_bit_for_bit(installed, t
     simulated = cli.json_of("simulate", "--model", NONLINEAR, "--road", "bump", "--speed", "10.0", "--duration", "1.0")
     assert got["simulate_summary"] == simulated["summary"]
     assert got["simulate_rows"] == simulated["steps"] + 1 and got["bumpstop"] >= 0
+    optimized = cli.json_of("optimize", *damped, "--vary", "suspension.stiffness=8000.0..40000.0", "--subject-to", "holding<=2400.0",
+                            "--road-class", "C", "--speed", repr(80 / 3.6))
+    assert got["optimize"] == {k: v for k, v in optimized.items() if k != "seconds"}
     csv = tmp_path / "sweep.csv"
     done = cli.run("sweep", *damped, "--vary", "suspension.damping=500.0..3000.0", "--grid", "4", "--road-class", "C",
                    "--speed", repr(80 / 3.6), "--out", csv)

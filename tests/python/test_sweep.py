@@ -124,3 +124,52 @@ def test_a_sweep_of_no_design_is_refused():
                           ("--lhs", "--lhs 0 gives no design")]:
         done = cli.run("sweep", "QuarterCar2DOF", "--road-class", "C", "--speed", 20, "--vary", "suspension.damping=1000..2000", flag, 0)
         assert done.returncode != 0 and message in done.stderr, (flag, done.stderr)
+
+
+@pytest.mark.parametrize("road", [("--white",), ()], ids=["white", "ISO band"])
+def test_speed_classes_and_tied_parameters_are_the_rides_of_their_designs(tmp_path, road):
+    """`--vary speed=…` drives each design at its own speed (ISO 8608's band in cycles/m moving with
+    it), several --road-class values run every design on each, and a `*` ties every parameter it
+    matches: each row is `ride` with those settings, bit for bit; the best design per objective is
+    each class's least value of it."""
+    out, document = tmp_path / "sweep.csv", tmp_path / "sweep.json"
+    done = cli.run("sweep", "HalfCar", "--road-class", "B,D", "--speed", 20, *road, "--vary", "*.suspension.damping=500..3000",
+                   "--vary", "speed=40km/h..25", "--grid", 3, "--out", out, "--json", document)
+    assert done.returncode == 0, done.stderr
+    table, found = rows(out), json.loads(document.read_text())
+    assert len(table) == 18 and [r["road_class"] for r in table] == ["B"] * 9 + ["D"] * 9
+    assert sorted({float(r["speed"]) for r in table}) == pytest.approx([40 / 3.6, (40 / 3.6 + 25) / 2, 25.0], rel=1e-15)
+    for r in table[:3] + table[-3:]:
+        damping = r["*.suspension.damping"]
+        single = cli.json_of("ride", "HalfCar", "--road-class", r["road_class"], "--speed", r["speed"], *road,
+                             "--set", f"left.suspension.damping={damping}", "--set", f"right.suspension.damping={damping}")
+        for name, metric in single["metrics"].items():
+            # An unbounded RMS (a tire force under white road velocity) is JSON's null.
+            assert float(r[f"{name}.rms"]) == (math.inf if metric["rms"] is None else metric["rms"]), (name, r)
+    for best in found["best"]:
+        of_class = [(i, r) for i, r in enumerate(table) if r["road_class"] == best["road_class"]]
+        for objective, column in [("comfort", "comfort"), ("holding", "road_holding"), ("travel", "suspension_travel")]:
+            assert best[objective] == min(of_class, key=lambda ir: float(ir[1][column]))[0], (best, objective)
+    assert "Best in each objective on class D" in cli.run("sweep", "HalfCar", "--road-class", "B,D", "--speed", 20, *road,
+                                                         "--vary", "*.damping=500..3000", "--grid", 2).stdout
+
+
+def test_the_objectives_weighed_make_the_front(tmp_path):
+    """A one-parameter sweep under three objectives has nearly every design on its front (travel
+    falls with damping as comfort rises), and says so; with two it is the designs between the two
+    optima, no other dominating them in those two."""
+    out = tmp_path / "sweep.csv"
+    args = ("sweep", "QuarterCar2DOF", *ROAD, "--vary", "suspension.damping=200..6000", "--grid", 40, "--out", out)
+    done = cli.run(*args)
+    assert done.returncode == 0 and "a design better in any one is on the front" in done.stdout, done.stdout
+    done = cli.run(*args, "--objectives", "comfort,holding")
+    assert done.returncode == 0, done.stderr
+    table = rows(out)
+    points = np.array([[float(r[k]) for k in ("comfort", "road_holding")] for r in table])
+    dominated = [any(np.all(q <= p) and np.any(q < p) for q in points) for p in points]
+    assert [r["pareto"] == "1" for r in table] == [not d for d in dominated]
+    marked = [i for i, r in enumerate(table) if r["pareto"] == "1"]
+    assert marked == list(range(marked[0], marked[-1] + 1)) and 2 < len(marked) < 30
+    assert int(np.argmin(points[:, 0])) == marked[0] and int(np.argmin(points[:, 1])) == marked[-1]
+    done = cli.run(*args, "--objectives", "comfort,speed")
+    assert done.returncode != 0 and '"speed" is not one of comfort, holding and travel' in done.stderr

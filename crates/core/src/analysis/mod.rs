@@ -6,6 +6,7 @@ mod covariance;
 pub mod equivalent;
 pub mod harmonic;
 mod inter_track;
+pub mod optimize;
 pub mod quadrature;
 pub mod random;
 pub mod ride;

@@ -13,10 +13,9 @@ use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::road::Tracks;
 
-/// A parameter varied over `[low, high]`.
+/// A column varied over `[low, high]`.
 #[derive(Clone, Debug)]
 pub struct Vary {
-    pub parameter: usize,
     pub low: f64,
     pub high: f64,
 }
@@ -73,19 +72,44 @@ pub struct Road {
     pub gd: f64,
     pub speed: f64,
     pub tracks: Tracks,
+    /// The road spectrum's ends, Hz (none: 0 or infinity).
     pub band: (Option<f64>, Option<f64>),
+    /// Which ends are ISO 8608's, in cycles/m: at a design's own speed they move with it.
+    pub iso_ends: (bool, bool),
+}
+
+impl Road {
+    /// This road driven at `speed`.
+    fn at(self, speed: f64) -> Road {
+        let iso = ride::iso_band(speed);
+        let end = |iso_end: bool, given: Option<f64>, iso: f64| if iso_end { Some(iso) } else { given };
+        Road { speed, band: (end(self.iso_ends.0, self.band.0, iso.0), end(self.iso_ends.1, self.band.1, iso.1)), ..self }
+    }
+}
+
+/// The slowest and the fastest speed, m/s: beyond them the road's spectrum and delays leave
+/// double precision's range.
+pub const SPEEDS: (f64, f64) = (1e-3, 1e3);
+
+/// What a column of the designs sets: parameters (several where they are tied, all to the
+/// column's value), or the speed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Setting {
+    Parameters(Vec<usize>),
+    Speed,
 }
 
 /// One design's metrics, or why it has none.
 pub type Outcome = std::result::Result<Vec<Metric>, String>;
 
-/// The ride metrics of every design: `base` with each row's values at `parameters`. A design
-/// that is not physical (a bound broken, a singular or undamped system) gets its reason, and
-/// the others go on. `progress` is called now and then with the number of designs done since.
+/// The ride metrics of every design: `base` with each row's values set as `settings` say. A
+/// design that is not physical (a bound broken, a singular or undamped system) gets its
+/// reason, and the others go on. `progress` is called now and then with the number of designs
+/// done since.
 pub fn run(
     model: &Model,
     base: &[f64],
-    parameters: &[usize],
+    settings: &[Setting],
     designs: &[Vec<f64>],
     road: Road,
     progress: &(dyn Fn(u64) + Sync),
@@ -95,20 +119,30 @@ pub fn run(
         .par_chunks(CHUNK)
         .flat_map_iter(|chunk| {
             let mut p = base.to_vec();
-            let out: Vec<Outcome> = chunk.iter().map(|row| evaluate(model, &mut p, parameters, row, road)).collect();
+            let out: Vec<Outcome> = chunk.iter().map(|row| evaluate(model, &mut p, settings, row, road)).collect();
             progress(chunk.len() as u64);
             out
         })
         .collect()
 }
 
-fn evaluate(model: &Model, p: &mut [f64], parameters: &[usize], row: &[f64], road: Road) -> Outcome {
-    for (&i, &value) in parameters.iter().zip(row) {
-        let parameter = &model.parameters[i];
-        if !parameter.bound.admits(value) {
-            return Err(Error::NotPhysical { name: parameter.name.clone(), value, bound: parameter.bound.describe() }.to_string());
+fn evaluate(model: &Model, p: &mut [f64], settings: &[Setting], row: &[f64], mut road: Road) -> Outcome {
+    for (setting, &value) in settings.iter().zip(row) {
+        match setting {
+            Setting::Parameters(indices) => {
+                for &i in indices {
+                    let parameter = &model.parameters[i];
+                    if !parameter.bound.admits(value) {
+                        return Err(
+                            Error::NotPhysical { name: parameter.name.clone(), value, bound: parameter.bound.describe() }.to_string()
+                        );
+                    }
+                    p[i] = value;
+                }
+            }
+            Setting::Speed if (SPEEDS.0..=SPEEDS.1).contains(&value) => road = road.at(value),
+            Setting::Speed => return Err(format!("speed = {value} m/s: a road vehicle's speed is between 1e-3 and 1e3 m/s")),
         }
-        p[i] = value;
     }
     let ride = Ride::new(model, p, road.gd, road.speed, road.tracks, road.band).map_err(|e| e.to_string())?;
     let metrics = ride::metrics(model, p, &ride);
@@ -184,22 +218,62 @@ fn ordered(x: f64) -> i64 {
     bits ^ (((bits >> 63) as u64) >> 1) as i64
 }
 
-/// The varied parameters' indices from their names, with the valid names where one is unknown.
-pub fn parameter_indices(model: &Model, names: &[String]) -> Result<Vec<usize>> {
-    names
-        .iter()
-        .map(|name| {
-            model.parameter(name).ok_or_else(|| {
-                let known: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
-                Error::Invalid(format!("{name:?} is not a parameter of {} (parameters: {})", model.name, known.join(", ")))
-            })
-        })
-        .collect()
+/// What a column named `name` sets: `speed`, a parameter, or with `*` (any run of
+/// characters) every parameter whose name it matches, tied (`*.suspension.damping` is every
+/// suspension damper); the valid names where none is matched.
+pub fn setting(model: &Model, name: &str) -> Result<Setting> {
+    if name == "speed" {
+        return Ok(Setting::Speed);
+    }
+    let indices: Vec<usize> = (0..model.parameters.len()).filter(|&i| matches(name, &model.parameters[i].name)).collect();
+    if indices.is_empty() {
+        let known: Vec<&str> = model.parameters.iter().map(|p| p.name.as_str()).collect();
+        let what = if name.contains('*') { "matches no parameter" } else { "is not a parameter" };
+        return Err(Error::Invalid(format!("{name:?} {what} of {} (speed, or parameters: {})", model.name, known.join(", "))));
+    }
+    Ok(Setting::Parameters(indices))
+}
+
+/// Whether `pattern` (`*` any run of characters, anything else itself) is all of `name`:
+/// each piece between stars found at its earliest place after the last, which is where a
+/// match can take it (the next star absorbs whatever lies between), the first piece at the
+/// start and the last at the end.
+fn matches(pattern: &str, name: &str) -> bool {
+    let pieces: Vec<&str> = pattern.split('*').collect();
+    let [first, middle @ .., last] = pieces.as_slice() else { return pattern == name };
+    let Some(mut rest) = name.strip_prefix(first) else { return false };
+    for piece in middle {
+        match rest.find(piece) {
+            Some(k) => rest = &rest[k + piece.len()..],
+            None => return false,
+        }
+    }
+    rest.ends_with(last)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_pattern_matches_the_names_it_spells_out() {
+        for (pattern, name, expected) in [
+            ("*.suspension.damping", "front.left.suspension.damping", true),
+            ("front.*.suspension.damping", "front.left.suspension.damping", true),
+            ("front.*.suspension.damping", "rear.left.suspension.damping", false),
+            ("*.damping", "front.left.tire.damping", true),
+            ("*damping*", "damping", true),
+            ("a*b*c", "abc", true),
+            ("a*b*c", "acb", false),
+            ("a*ab", "aab", true),
+            ("ab*ba", "aba", false),
+            ("body.mass", "body.mass", true),
+            ("body.mass", "body.massive", false),
+            ("*", "anything", true),
+        ] {
+            assert_eq!(matches(pattern, name), expected, "{pattern} on {name}");
+        }
+    }
 
     /// Against the definition, pair by pair, on points with many ties (small integers) and
     /// on continuous ones, some designs missing.
