@@ -365,8 +365,11 @@ class Model:
 def sweep(model: Model, vary: Optional[Mapping[str, Tuple[float, float]]] = None, grid: Optional[int] = None,
           road_class: str = "C", speed: Union[float, str] = 13.89, **options: Any) -> pd.DataFrame:
     """The ride metrics of many designs of ``model`` (``ridefmu sweep``): ``vary`` maps parameter
-    names to ``(low, high)``; ``grid``, or ``random=N`` or ``lhs=N``, samples them. A frame with
-    the columns and values of the command's ``--out`` CSV, a row per design."""
+    names to ``(low, high)`` (a ``*`` ties every parameter it matches, ``"speed"`` varies the
+    speed in m/s); ``grid``, or ``random=N`` or ``lhs=N``, samples them; ``road_class="B,C"``
+    runs every design on each class, ``objectives="comfort,holding"`` chooses what the Pareto
+    front weighs. A frame with the columns and values of the command's ``--out`` CSV, a row per
+    design."""
     varied = [f"{name}={_number(lo)}..{_number(hi)}" for name, (lo, hi) in (vary or {}).items()]
     opts = {"grid": grid, "road_class": road_class, "speed": speed, **options}
     with tempfile.TemporaryDirectory(prefix="ridefmu-sweep-") as folder:

@@ -67,3 +67,6 @@ def test_mistakes_are_refused_by_name():
         assert done.returncode != 0 and message in done.stderr, (extra, done.stderr)
     done = cli.run("optimize", "QuarterCar2DOF", "--road-class", "C,D", "--speed", 20, *BOX)
     assert done.returncode != 0 and "optimize drives one road class" in done.stderr
+    # A criterion the model has no output for: the one-mass car has no tire.
+    done = cli.run("optimize", "QuarterCar1DOF", *ROAD, "--minimize", "holding", "--vary", "suspension.damping=300..6000")
+    assert done.returncode != 0 and "holding: the model has no output it reads" in done.stderr, done.stderr

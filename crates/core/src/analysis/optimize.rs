@@ -26,14 +26,18 @@ pub const OBJECTIVES: [&str; 3] = ["comfort", "holding", "travel"];
 impl Criterion {
     /// The criterion a name gives, where `metrics` (a design's) have it.
     pub fn named(name: &str, metrics: &[Metric]) -> Result<Criterion> {
-        if let Some(k) = OBJECTIVES.iter().position(|o| *o == name) {
-            return Ok(Criterion::Objective(k));
-        }
-        let criterion = Criterion::Column(name.to_string());
+        let criterion = match OBJECTIVES.iter().position(|o| *o == name) {
+            Some(k) => Criterion::Objective(k),
+            None => Criterion::Column(name.to_string()),
+        };
         if criterion.of(metrics).is_some() {
             return Ok(criterion);
         }
         let columns: Vec<String> = metrics.iter().flat_map(columns_of).collect();
+        if matches!(criterion, Criterion::Objective(_)) {
+            // Road holding without a tire, travel without a suspension.
+            return Err(Error::Invalid(format!("{name}: the model has no output it reads (criteria: {})", columns.join(", "))));
+        }
         Err(Error::Invalid(format!("{name:?} is not a criterion: comfort, holding, travel, or one of {}", columns.join(", "))))
     }
 
