@@ -73,7 +73,7 @@ impl OptimizeArgs {
         let band = (road.min_frequency, road.max_frequency);
         let on = sweep::Road { gd, speed: road.speed, tracks: road.tracks, band, iso_ends: road.iso_ends };
         // The base design's metrics name the criteria there are.
-        let base = sweep::run(&model, &parameters, &[], &[Vec::new()], on, &|_| {}).pop().expect("one design, one outcome")?;
+        let base = sweep::evaluate_one(&model, &parameters, &[], &[], on)?;
         let objective = Criterion::named(&self.minimize, &base)?;
         let limits = self.subject_to.iter().map(|text| limit(text, &base)).collect::<Result<Vec<_>>>()?;
         let problem = Problem {

@@ -8,7 +8,7 @@ use std::time::Instant;
 use crate::args;
 use clap::Args;
 use ridefmu_core::analysis::ride::{Metric, Rms};
-use ridefmu_core::analysis::sweep::{self, Outcome, Sampling, Setting, Vary};
+use ridefmu_core::analysis::sweep::{self, OBJECTIVES, Outcome, Sampling, Setting, Vary};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::Model;
 use serde_json::{Map, Value, json};
@@ -119,9 +119,6 @@ pub struct Options {
     /// Print nothing (the files asked for are the results).
     pub quiet: bool,
 }
-
-/// The objectives' names, in the order of [`sweep::objectives`].
-const OBJECTIVES: [&str; 3] = ["comfort", "holding", "travel"];
 
 /// Which objectives a comma-separated list names.
 fn chosen_objectives(list: &str) -> Result<[bool; 3]> {

@@ -7,7 +7,7 @@
 use cobyla::{RhoBeg, StopTols};
 
 use super::ride::{Metric, Rms};
-use super::sweep::{self, Outcome, Road, Sampling, Setting, Vary};
+use super::sweep::{self, OBJECTIVES, Outcome, Road, Sampling, Setting, Vary};
 use crate::error::{Error, Result};
 use crate::model::Model;
 
@@ -19,9 +19,6 @@ pub enum Criterion {
     /// A metric's RMS, Wk-weighted RMS or lift-off probability, by its sweep column's name.
     Column(String),
 }
-
-/// The criteria's names: the objectives', then every column a design's metrics give.
-pub const OBJECTIVES: [&str; 3] = ["comfort", "holding", "travel"];
 
 impl Criterion {
     /// The criterion a name gives, where `metrics` (a design's) have it.
@@ -120,6 +117,10 @@ impl Problem<'_> {
         sweep::run(self.model, self.base, &self.settings, designs, self.road, &|_| {})
     }
 
+    fn evaluate_one(&self, design: &[f64]) -> Outcome {
+        sweep::evaluate_one(self.model, self.base, &self.settings, design, self.road)
+    }
+
     /// The objective and each limit's slack `1 - value / limit` of an outcome (penalized where
     /// it has none).
     fn scores(&self, outcome: &Outcome) -> (f64, Vec<f64>) {
@@ -152,7 +153,7 @@ pub fn optimize(problem: &Problem, seed: u64) -> Result<Optimum> {
     let evaluations = std::cell::Cell::new(sample.len());
     let one = |u: &[f64]| {
         evaluations.set(evaluations.get() + 1);
-        problem.evaluate(&[problem.design(u)]).pop().expect("one design, one outcome")
+        problem.evaluate_one(&problem.design(u))
     };
     // COBYLA asks for the objective and then each constraint at the same point: one
     // evaluation serves them all.
@@ -176,9 +177,7 @@ pub fn optimize(problem: &Problem, seed: u64) -> Result<Optimum> {
         };
     let design = problem.design(&u);
     let metrics = problem
-        .evaluate(std::slice::from_ref(&design))
-        .pop()
-        .expect("one design, one outcome")
+        .evaluate_one(&design)
         .map_err(|e| Error::Invalid(format!("the optimizer ended on a design that cannot be evaluated: {e}")))?;
     let value = |c: &Criterion| c.of(&metrics).unwrap_or(f64::NAN);
     let limited: Vec<f64> = problem.limits.iter().map(|(c, _)| value(c)).collect();

@@ -126,6 +126,11 @@ pub fn run(
         .collect()
 }
 
+/// One design's metrics: `base` with `row` set as `settings` say (see [`run`]).
+pub fn evaluate_one(model: &Model, base: &[f64], settings: &[Setting], row: &[f64], road: Road) -> Outcome {
+    evaluate(model, &mut base.to_vec(), settings, row, road)
+}
+
 fn evaluate(model: &Model, p: &mut [f64], settings: &[Setting], row: &[f64], mut road: Road) -> Outcome {
     for (setting, &value) in settings.iter().zip(row) {
         match setting {
@@ -154,6 +159,9 @@ fn evaluate(model: &Model, p: &mut [f64], settings: &[Setting], row: &[f64], mut
         None => Ok(metrics),
     }
 }
+
+/// The names of [`objectives`]' three, in their order.
+pub const OBJECTIVES: [&str; 3] = ["comfort", "holding", "travel"];
 
 /// The three objectives of a design, each to be made small: comfort (the Wk-weighted RMS of
 /// the driver's acceleration, else of body.a), road holding (the largest dynamic tire load RMS)
