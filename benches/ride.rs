@@ -1,7 +1,9 @@
 //! `cargo bench --bench ride`: `ride` under white road velocity by the exact covariance
-//! (wheelbase delays included; isotropic tracks' cross terms by quadrature) against the same ride by quadrature, per model and tracks
-//! (time per full set of metrics, and the largest disagreement beside the two error
-//! estimates).
+//! (wheelbase delays included; isotropic tracks' cross terms by quadrature) against the same
+//! ride by quadrature, per model and tracks (time per full set of metrics, and the largest
+//! disagreement beside the two error estimates); then one design over ISO 8608's band, per
+//! model and tracks, against the quarter car's, and what a million such designs take on this
+//! machine's cores.
 
 use std::time::Instant;
 
@@ -23,6 +25,11 @@ fn time(runs: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn main() {
+    white();
+    band();
+}
+
+fn white() {
     println!(
         "{:<16} {:<12} {:>12} {:>12} {:>9} {:>12} {:>12}",
         "model", "tracks", "exact (s)", "quadr. (s)", "speed-up", "max |Δ|/rms", "max est."
@@ -53,14 +60,58 @@ fn main() {
                 }
             }
         }
-        let tracks = match tracks {
-            Tracks::Independent => "independent",
-            Tracks::Identical => "identical",
-            Tracks::Isotropic { .. } => "isotropic",
-        };
+        let tracks = tracks_name(tracks);
         println!(
             "{name:<16} {tracks:<12} {exact:>12.3e} {quadrature:>12.3e} {:>8.0}x {worst:>12.2e} {estimate:>12.2e}",
             quadrature / exact
         );
+    }
+}
+
+/// One design's full set of metrics over ISO 8608's band at 80 km/h on class C (the sweep's
+/// work per design), its cost against the quarter car's, and the largest error estimate.
+fn band() {
+    let speed = 80.0 / 3.6;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!("\nISO 8608's band at {speed:.2} m/s, one design (Ride::new and every metric), {cores} cores");
+    println!("{:<16} {:<12} {:>12} {:>12} {:>16} {:>12}", "model", "tracks", "design (s)", "x quarter", "1e6 designs (min)", "max est.");
+    let cases = [
+        ("QuarterCar2DOF", Tracks::Independent),
+        ("BicycleCar", Tracks::Independent),
+        ("HalfCar", Tracks::Isotropic { width: 1.45 }),
+        ("FullCar", Tracks::Independent),
+        ("FullCar", Tracks::Identical),
+        ("FullCar", Tracks::Isotropic { width: 1.45 }),
+    ];
+    let mut quarter = None;
+    for (name, tracks) in cases {
+        let model = &ride::with_driver(&models::load(name).unwrap(), 0.4, 0.35).unwrap();
+        let p = model.defaults();
+        let band = ride::iso_band(speed);
+        let design = || ride::metrics(model, &p, &Ride::new(model, &p, 256e-6, speed, tracks, (Some(band.0), Some(band.1))).unwrap());
+        let seconds = time(51, || drop(design()));
+        let quarter = *quarter.get_or_insert(seconds);
+        let estimate = design()
+            .iter()
+            .flat_map(|m| [Some(m.rms), m.rms_wk])
+            .filter_map(|r| match r {
+                Some(Rms::Finite { relative_error, .. }) => Some(relative_error),
+                _ => None,
+            })
+            .fold(0.0, f64::max);
+        let tracks = tracks_name(tracks);
+        println!(
+            "{name:<16} {tracks:<12} {seconds:>12.3e} {:>12.1} {:>16.1} {estimate:>12.2e}",
+            seconds / quarter,
+            seconds * 1e6 / cores as f64 / 60.0
+        );
+    }
+}
+
+fn tracks_name(tracks: Tracks) -> &'static str {
+    match tracks {
+        Tracks::Independent => "independent",
+        Tracks::Identical => "identical",
+        Tracks::Isotropic { .. } => "isotropic",
     }
 }

@@ -65,7 +65,7 @@ impl InterTrack {
     fn spectra(&self, covariance: &Covariance, c: &DMatrix<f64>, requests: &[(usize, bool)], omega: f64) -> Vec<(f64, f64)> {
         let outputs: Vec<usize> = requests.iter().map(|r| r.0).collect();
         let s = covariance.responses(c, &outputs, omega, &self.delays, &self.ends);
-        let gamma = coherence::isotropic(omega / (2.0 * PI * self.speed), self.width, 2.0);
+        let gamma = coherence::waviness_two(omega / (2.0 * PI * self.speed), self.width);
         let weight = weighting::wk(omega / (2.0 * PI)).norm_sqr();
         requests
             .iter()
@@ -102,7 +102,7 @@ impl InterTrack {
         let absolute: Vec<f64> = own.iter().map(|v| relative * PI * v.abs()).collect();
         let integrand = |w: f64| self.spectra(covariance, &c, requests, w).into_iter().map(|(v, _)| v).collect();
         let body = quadrature::integrate_many(integrand, &self.breakpoints, relative, &absolute, max_panels);
-        let beyond = 2.0 * coherence::isotropic(self.limit / (2.0 * PI * self.speed), self.width, 2.0) * self.speed / self.width;
+        let beyond = 2.0 * coherence::waviness_two(self.limit / (2.0 * PI * self.speed), self.width) * self.speed / self.width;
         body.iter()
             .zip(self.spectra(covariance, &c, requests, self.limit))
             .map(|(b, (_, size))| Integral { value: b.value / PI, error: (b.error + size * beyond) / PI })

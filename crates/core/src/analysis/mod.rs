@@ -9,6 +9,7 @@ mod inter_track;
 pub mod optimize;
 pub mod quadrature;
 pub mod random;
+mod resolvent;
 pub mod ride;
 pub mod sweep;
 pub mod weighting;

@@ -18,6 +18,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 use super::covariance::Covariance;
 use super::inter_track::InterTrack;
 use super::quadrature::{self, Integral};
+use super::resolvent::Resolvent;
 use super::weighting;
 use crate::assembly::{ElementValues, Mechanics, Modes, StateSpace, element_values};
 use crate::error::{Error, Result};
@@ -67,6 +68,9 @@ pub struct Ride {
     /// their delay, track and members. Summing each group's transfer functions before
     /// squaring keeps the spectrum non-negative where they cancel (a roll under one profile).
     clusters: Vec<(f64, usize, Vec<usize>)>,
+    /// The pairs of clusters that correlate, at one delay and at different ones.
+    aligned: Vec<ClusterPair>,
+    oscillating: Vec<ClusterPair>,
     tracks: Tracks,
     speed: f64,
     /// Per output: whether its spectrum has a pole at ω = 0 (see [`drifts`]).
@@ -79,6 +83,8 @@ pub struct Ride {
     band_omega: (Option<f64>, Option<f64>),
     natural: Vec<f64>,
     covariance: Option<Covariance>,
+    /// Each cluster's transfer functions, for the quadrature.
+    resolvent: Resolvent,
     /// With `covariance` of each track alone, the isotropic tracks' cross terms, and per
     /// output whether it drifts under one track alone (a roll that the tracks' elevations
     /// cancel only together: the whole spectrum is integrated for it).
@@ -107,8 +113,14 @@ impl Rms {
     }
 }
 
-/// A spectrum's smooth part and its cross terms' `(P, Δτ)`, as [`Ride::spectra_parts`] splits it.
-type SpectrumParts = (f64, Vec<(Complex<f64>, f64)>);
+/// Two clusters whose profiles correlate: on one profile (one track, or identical tracks),
+/// or on two isotropic tracks (`across`, weighed by their coherence); `a`'s delay less `b`'s.
+struct ClusterPair {
+    a: usize,
+    b: usize,
+    across: bool,
+    delay: f64,
+}
 
 impl Ride {
     /// `tracks` says how the profiles of different tracks relate; the road spectrum spans
@@ -204,7 +216,20 @@ impl Ride {
             if covariance.is_some() && inter_track.is_none() { Vec::new() } else { breakpoints(&state_space, &modes.omega, band_omega) };
         let intensity = velocity_intensity(gd, speed);
         let natural = modes.omega;
+        let columns: Vec<Vec<(usize, usize)>> =
+            clusters.iter().map(|(_, _, roads)| roads.iter().map(|&j| road_inputs[j]).collect()).collect();
+        let resolvent = Resolvent::new(&state_space, &columns);
+        let (aligned, oscillating) = (0..clusters.len())
+            .flat_map(|a| (a + 1..clusters.len()).map(move |b| (a, b)))
+            .filter_map(|(a, b)| {
+                let across = clusters[a].1 != clusters[b].1 && tracks != Tracks::Identical;
+                (!across || tracks != Tracks::Independent).then_some(ClusterPair { a, b, across, delay: clusters[a].0 - clusters[b].0 })
+            })
+            .partition(|pair| pair.delay == 0.0);
         Ok(Ride {
+            resolvent,
+            aligned,
+            oscillating,
             state_space,
             road_inputs,
             intensity,
@@ -244,22 +269,6 @@ impl Ride {
         }
     }
 
-    /// Transfer functions from each road's velocity to every output at `omega`:
-    /// `H_j = G_zj / (iω) + G_vj` (elevation is the integral of velocity).
-    fn transfer(&self, omega: f64) -> DMatrix<Complex<f64>> {
-        let ss = &self.state_space;
-        let n = ss.a.nrows();
-        let s = Complex::new(0.0, omega);
-        let shifted = DMatrix::from_fn(n, n, |i, j| if i == j { s } else { Complex::new(0.0, 0.0) } - ss.a[(i, j)]);
-        let b = ss.b.map(|x| Complex::new(x, 0.0));
-        let x = shifted.lu().solve(&b).unwrap_or_else(|| DMatrix::from_element(n, b.ncols(), Complex::new(f64::NAN, 0.0)));
-        let g = ss.c.map(|x| Complex::new(x, 0.0)) * x + ss.d.map(|x| Complex::new(x, 0.0));
-        DMatrix::from_fn(g.nrows(), self.road_inputs.len(), |o, j| {
-            let (z, v) = self.road_inputs[j];
-            g[(o, z)] / s + g[(o, v)]
-        })
-    }
-
     /// One-sided power spectral density (per Hz) of output `output` at `f` Hz, optionally
     /// weighted: `G(f) = 2 q Σ_groups |Σ_j e^{-iωτ_j} H_j(ω)|² |W(f)|²`.
     pub fn psd(&self, output: usize, f: f64, weighted: bool) -> f64 {
@@ -268,50 +277,47 @@ impl Ride {
 
     /// `Σ_groups |Σ_j e^{-iωτ_j} H_j(ω)|² |W|²` at `omega` rad/s for each (output, weighted).
     fn spectra(&self, requests: &[(usize, bool)], omega: f64) -> Vec<f64> {
-        let parts = self.spectra_parts(requests, omega);
+        let (mut smooth, cross) = self.spectra_parts(requests, omega);
         let at = omega.max(1e-9);
-        parts
-            .iter()
-            .map(|(smooth, cross)| smooth + cross.iter().map(|&(p, dt)| 2.0 * (p * Complex::from_polar(1.0, -at * dt)).re).sum::<f64>())
-            .collect()
+        let phases: Vec<Complex<f64>> = self.oscillating.iter().map(|pair| Complex::from_polar(2.0, -at * pair.delay)).collect();
+        for (value, cross) in smooth.iter_mut().zip(cross.chunks_exact(phases.len().max(1))) {
+            *value += cross.iter().zip(&phases).map(|(p, phase)| (p * phase).re).sum::<f64>();
+        }
+        smooth
     }
 
     /// Each requested spectrum split into the terms that do not oscillate in ω (each cluster
     /// of roads with itself and with clusters of equal delay) and, for each pair of clusters
-    /// with delays differing by `Δτ`, the smooth factor `P = H_a conj(H_b) |W|²` of its cross
-    /// term `2 Re(P e^{-iωΔτ})`. One resolvent serves every request.
-    fn spectra_parts(&self, requests: &[(usize, bool)], omega: f64) -> Vec<SpectrumParts> {
+    /// in `oscillating` (delays differing by `Δτ`), the smooth factor `P = H_a conj(H_b) γ
+    /// |W|²` of its cross term `2 Re(P e^{-iωΔτ})`, row-major per request. One resolvent
+    /// and one coherence serve every request.
+    fn spectra_parts(&self, requests: &[(usize, bool)], omega: f64) -> (Vec<f64>, Vec<Complex<f64>>) {
         let omega = omega.max(1e-9);
-        let h = self.transfer(omega);
+        // Each cluster's transfer function from its roads' velocity, once per output.
+        let mut outputs: Vec<usize> = requests.iter().map(|r| r.0).collect();
+        outputs.sort_unstable();
+        outputs.dedup();
+        let h = self.resolvent.at(&outputs, omega);
+        let clusters = self.clusters.len();
         let weight = weighting::wk(omega / (2.0 * PI)).norm_sqr();
-        requests
-            .iter()
-            .map(|&(output, weighted)| {
-                let w = if weighted { weight } else { 1.0 };
-                let sums: Vec<Complex<f64>> =
-                    self.clusters.iter().map(|(_, _, roads)| roads.iter().map(|&j| h[(output, j)]).sum()).collect();
-                let (mut smooth, mut cross) = (0.0, Vec::new());
-                for (ja, &(ta, ka, _)) in self.clusters.iter().enumerate() {
-                    smooth += sums[ja].norm_sqr() * w;
-                    for (jb, &(tb, kb, _)) in self.clusters.iter().enumerate().skip(ja + 1) {
-                        // The coherence of the two tracks at this spatial frequency (waviness 2).
-                        let gamma = match self.tracks {
-                            _ if ka == kb => 1.0,
-                            Tracks::Identical => 1.0,
-                            Tracks::Independent => continue,
-                            Tracks::Isotropic { width } => coherence::isotropic(omega / (2.0 * PI * self.speed), width, 2.0),
-                        };
-                        let p = sums[ja] * sums[jb].conj() * (w * gamma);
-                        if ta == tb {
-                            smooth += 2.0 * p.re;
-                        } else {
-                            cross.push((p, ta - tb));
-                        }
-                    }
-                }
-                (smooth, cross)
-            })
-            .collect()
+        // The coherence of two tracks at this spatial frequency (waviness 2); on one track 1.
+        let across = match self.tracks {
+            Tracks::Isotropic { width } => coherence::waviness_two(omega / (2.0 * PI * self.speed), width),
+            Tracks::Identical | Tracks::Independent => 1.0,
+        };
+        let gamma = |pair: &ClusterPair| if pair.across { across } else { 1.0 };
+        let mut smooth = Vec::with_capacity(requests.len());
+        let mut cross = Vec::with_capacity(requests.len() * self.oscillating.len());
+        for &(output, weighted) in requests {
+            let w = if weighted { weight } else { 1.0 };
+            let row = outputs.binary_search(&output).expect("listed");
+            let sums = &h[row * clusters..(row + 1) * clusters];
+            let own: f64 = sums.iter().map(|s| s.norm_sqr()).sum::<f64>()
+                + self.aligned.iter().map(|pair| 2.0 * (sums[pair.a] * sums[pair.b].conj()).re * gamma(pair)).sum::<f64>();
+            smooth.push(own * w);
+            cross.extend(self.oscillating.iter().map(|pair| sums[pair.a] * sums[pair.b].conj() * (w * gamma(pair))));
+        }
+        (smooth, cross)
     }
 
     /// RMS of an output: `σ² = (q / π) ∫_0^∞ spectrum dω`.
@@ -378,7 +384,7 @@ impl Ride {
             Some(_) => vec![Integral { value: 0.0, error: 0.0 }; n],
             None => {
                 let last = *panels.last().expect("the panels start at 0");
-                let smooth = |w: f64| self.spectra_parts(&requested, w).into_iter().map(|(smooth, _)| smooth).collect();
+                let smooth = |w: f64| self.spectra_parts(&requested, w).0;
                 let absolute: Vec<f64> = body.iter().map(|b| RELATIVE_TOLERANCE * b.value.abs()).collect();
                 let mut tail = quadrature::integrate_to_infinity_many(smooth, last, RELATIVE_TOLERANCE, &absolute, MAX_PANELS);
                 let step = 1e-4 * last;
@@ -387,8 +393,13 @@ impl Ride {
                     self.spectra_parts(&requested, last + step),
                     self.spectra_parts(&requested, last - step),
                 );
+                let pairs = self.oscillating.len();
                 for (k, tail) in tail.iter_mut().enumerate() {
-                    for ((&(p, dt), &(p_above, _)), &(p_below, _)) in at[k].1.iter().zip(&above[k].1).zip(&below[k].1) {
+                    let row = k * pairs..(k + 1) * pairs;
+                    for (((&p, &p_above), &p_below), pair) in
+                        at.1[row.clone()].iter().zip(&above.1[row.clone()]).zip(&below.1[row]).zip(&self.oscillating)
+                    {
+                        let dt = pair.delay;
                         let leading = p * Complex::from_polar(1.0, -last * dt) / Complex::new(0.0, dt);
                         tail.value += 2.0 * leading.re;
                         let slope = (p_above - p_below).norm() / (2.0 * step);

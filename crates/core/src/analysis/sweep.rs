@@ -114,9 +114,11 @@ pub fn run(
     road: Road,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Vec<Outcome> {
-    const CHUNK: usize = 256;
+    // Chunks small enough that every thread gets work on a short sweep (a few hundred full-car
+    // designs), large enough to keep the progress calls rare on a long one.
+    let chunk = (designs.len() / (4 * rayon::current_num_threads())).clamp(1, 256);
     designs
-        .par_chunks(CHUNK)
+        .par_chunks(chunk)
         .flat_map_iter(|chunk| {
             let mut p = base.to_vec();
             let out: Vec<Outcome> = chunk.iter().map(|row| evaluate(model, &mut p, settings, row, road)).collect();

@@ -33,6 +33,66 @@ pub fn isotropic(n: f64, width: f64, waviness: f64) -> f64 {
     2.0 / libm::tgamma(nu) * libm::pow(0.5 * x, nu) * libm::exp(-x) * scaled_bessel_k(nu, x)
 }
 
+/// `ρ(n)` for waviness 2, `x K₁(x)`, at a small fixed cost, for analyses that take it at every
+/// quadrature node. Up to `x = 2` by its power series (Abramowitz and Stegun 9.6.11: `x K₁(x)
+/// = 1 + q (2 ln(x/2) Σ t_k − Σ (ψ(k+1) + ψ(k+2)) t_k)`, `q = x²/4`, `t_k = q^k / (k! (k+1)!)`,
+/// whose terms at most halve the sum); beyond, `√x eˣ K₁(x)` as a Chebyshev interpolant in
+/// `2/x` through [`scaled_bessel_k`] at 32 nodes, once (its coefficients fall below 1e-19 of
+/// the first by the 28th, so the interpolant is as accurate as the integral it passes
+/// through, to the roundoff of its coefficients). The road generator keeps [`isotropic`],
+/// whose bits its right track is drawn from; a test holds the two within 32 ε of each other.
+pub fn waviness_two(n: f64, width: f64) -> f64 {
+    let x = 2.0 * PI * n.abs() * width;
+    if x == 0.0 {
+        return 1.0;
+    }
+    if x > 600.0 {
+        return 0.0;
+    }
+    if x <= 2.0 {
+        const EULER: f64 = 0.577_215_664_901_532_9;
+        let q = 0.25 * x * x;
+        let (mut term, mut harmonic, mut plain, mut weighted) = (1.0, 0.0, 0.0, 0.0);
+        for k in 0..40 {
+            let next = harmonic + 1.0 / (k + 1) as f64;
+            plain += term;
+            weighted += (harmonic + next - 2.0 * EULER) * term;
+            harmonic = next;
+            term *= q / ((k + 1) * (k + 2)) as f64;
+            if term < f64::EPSILON * 1e-3 * plain {
+                break;
+            }
+        }
+        return 1.0 + q * (2.0 * libm::log(0.5 * x) * plain - weighted);
+    }
+    let coefficients = far_coefficients();
+    // Clenshaw's recurrence at t = 2 (2/x) − 1 ∈ [−1, 1).
+    let t = 4.0 / x - 1.0;
+    let (mut b1, mut b2) = (0.0, 0.0);
+    for &c in coefficients.iter().skip(1).rev() {
+        (b1, b2) = (2.0 * t * b1 - b2 + c, b1);
+    }
+    let scaled = t * b1 - b2 + 0.5 * coefficients[0];
+    libm::sqrt(x) * libm::exp(-x) * scaled
+}
+
+/// The Chebyshev coefficients of `u ↦ √x eˣ K₁(x)`, `x = 2/u`, `u = (1 + t)/2`, over `t ∈ [−1,
+/// 1]`, from its values at the 32 Chebyshev points of the first kind.
+fn far_coefficients() -> &'static [f64; 32] {
+    static COEFFICIENTS: std::sync::OnceLock<[f64; 32]> = std::sync::OnceLock::new();
+    COEFFICIENTS.get_or_init(|| {
+        const N: usize = 32;
+        let angle = |k: usize, j: usize| PI * k as f64 * (j as f64 + 0.5) / N as f64;
+        let values: Vec<f64> = (0..N)
+            .map(|j| {
+                let x = 2.0 / (0.5 * (1.0 + libm::cos(angle(1, j))));
+                libm::sqrt(x) * scaled_bessel_k(1.0, x)
+            })
+            .collect();
+        std::array::from_fn(|k| 2.0 / N as f64 * values.iter().enumerate().map(|(j, v)| v * libm::cos(angle(k, j))).sum::<f64>())
+    })
+}
+
 /// `e^x K_ν(x) = ∫₀^∞ e^{-x (cosh t - 1)} cosh(ν t) dt` for `x > 0`, by the trapezoidal rule,
 /// which for this integrand, even and analytic in the strip `|Im t| < π/2`, converges
 /// geometrically in `1/h`: with `h ≤ 0.2` the error is below `e^{-2π·1.4/h} ≈ 1e-19` of the
@@ -105,6 +165,24 @@ mod tests {
                 assert!((got / expected - 1.0).abs() < 4e-15, "nu {nu}, x {x}: {got} vs {expected}");
             }
         }
+    }
+
+    /// The fixed-cost `x K₁(x)` against the integral, from the series' range through the
+    /// interpolant's: the integral is accurate to a few ε; the interpolant's coefficients
+    /// carry the cosine sums' roundoff, about ε √32 of the first each, and its Lebesgue
+    /// constant at 32 points is about 3.2.
+    #[test]
+    fn the_fixed_cost_form_is_the_integral() {
+        for i in 1..=3000 {
+            let x = 600.0 * (i as f64 / 3000.0).powi(3);
+            let n = x / (2.0 * PI * 1.45);
+            let (fast, integral) = (waviness_two(n, 1.45), isotropic(n, 1.45, 2.0));
+            assert!((fast - integral).abs() <= 32.0 * f64::EPSILON * integral, "x {x}: {fast} vs {integral}");
+        }
+        let n = 1.0 / (2.0 * PI * 1.45);
+        assert!((waviness_two(n, 1.45) - 0.601_907_230_197_235).abs() < 1e-13);
+        assert_eq!(waviness_two(0.0, 1.45), 1.0);
+        assert_eq!(waviness_two(1e3, 1.45), 0.0);
     }
 
     #[test]
