@@ -21,6 +21,9 @@ pub struct Definition {
     /// The initial unknowns' dependencies, found once for both editions' descriptions (see
     /// [`super::structure::initial_dependencies`]).
     pub(crate) initial: Arc<OnceLock<Result<super::structure::Dependencies>>>,
+    /// The outputs' and the state derivatives' value dependencies, found once for FMI 3.0's
+    /// description (see [`super::structure::value_dependencies`]).
+    pub(crate) values: Arc<OnceLock<Result<(super::structure::ValueDependencies, super::structure::ValueDependencies)>>>,
 }
 
 #[derive(Clone)]
@@ -59,11 +62,17 @@ impl Definition {
     fn car(model: Model, text: &str) -> Definition {
         let model = Arc::new(model);
         let table = Arc::new(car::table(&model, text.to_string()));
-        Definition { table, kind: Kind::Car(model), resources: None, initial: Arc::default() }
+        Definition { table, kind: Kind::Car(model), resources: None, initial: Arc::default(), values: Arc::default() }
     }
 
     fn road(text: &str) -> Definition {
-        Definition { table: Arc::new(road::table(text.to_string())), kind: Kind::Road, resources: None, initial: Arc::default() }
+        Definition {
+            table: Arc::new(road::table(text.to_string())),
+            kind: Kind::Road,
+            resources: None,
+            initial: Arc::default(),
+            values: Arc::default(),
+        }
     }
 
     fn controller(text: &str) -> Definition {
@@ -72,6 +81,7 @@ impl Definition {
             kind: Kind::Controller,
             resources: None,
             initial: Arc::default(),
+            values: Arc::default(),
         }
     }
 

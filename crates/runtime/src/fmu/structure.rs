@@ -175,16 +175,26 @@ pub fn linear_dependencies(definition: &Definition, rows: Rows) -> Result<Linear
 
 /// The knowns whose value, not only their Jacobian entry, moves an output or state derivative
 /// at generic states and inputs: the Real parameters it depends on (in variable order), and
-/// whether it depends on time itself. FMI 3.0 lists these among the dependencies too.
+/// whether it depends on time itself. FMI 3.0 lists these among the dependencies too. Found
+/// once per definition, for the outputs and the derivatives together (one instance per
+/// perturbation serves both).
 pub fn value_dependencies(definition: &Definition, rows: Rows) -> Result<ValueDependencies> {
+    let both = definition.values.get_or_init(|| probe_value_dependencies(definition, &|| {})).as_ref().map_err(Clone::clone)?;
+    Ok(match rows {
+        Rows::Outputs => both.0.clone(),
+        Rows::Derivatives => both.1.clone(),
+    })
+}
+
+/// [`value_dependencies`] of the outputs and of the derivatives, `probed` called after each
+/// instance.
+fn probe_value_dependencies(definition: &Definition, probed: &dyn Fn()) -> Result<(ValueDependencies, ValueDependencies)> {
     let table = &definition.table;
     let parameters: Vec<usize> = (0..table.variables.len())
         .filter(|&v| table.slots[v].ty == Type::Real && table.variables[v].causality == Causality::Parameter)
         .collect();
-    let unknowns: Vec<Role> = match rows {
-        Rows::Outputs => (0..table.count(Causality::Output)).map(Role::Output).collect(),
-        Rows::Derivatives => (0..table.states.len()).map(Role::Derivative).collect(),
-    };
+    let outputs = table.count(Causality::Output);
+    let unknowns: Vec<Role> = (0..outputs).map(Role::Output).chain((0..table.states.len()).map(Role::Derivative)).collect();
     let probe = definition.instantiate();
     let inputs = |set: usize| -> Vec<(Role, f64)> {
         let inputs = table.slots.iter().filter(|s| s.ty == Type::Real && matches!(s.role, Role::Input(_)));
@@ -201,6 +211,7 @@ pub fn value_dependencies(definition: &Definition, rows: Rows) -> Result<ValueDe
         unit.set_reals(&changes).map_err(unprobed)?;
         unit.set_states(&states).map_err(unprobed)?;
         unit.set_time(time);
+        probed();
         Ok(unknowns.iter().map(|&role| unit.real(role).to_bits()).collect())
     };
     let mut dependencies: Vec<(Vec<usize>, bool)> = vec![(Vec::new(), false); unknowns.len()];
@@ -226,7 +237,31 @@ pub fn value_dependencies(definition: &Definition, rows: Rows) -> Result<ValueDe
     for deps in &mut dependencies {
         deps.0.sort();
     }
-    Ok(dependencies)
+    let derivatives = dependencies.split_off(outputs);
+    Ok((dependencies, derivatives))
+}
+
+/// How many instances [`probe`] makes: what a progress bar counts.
+pub fn probes(definition: &Definition, values: bool) -> u64 {
+    let table = &definition.table;
+    let reals = |keep: &dyn Fn(usize) -> bool| (0..table.variables.len()).filter(|&v| table.slots[v].ty == Type::Real && keep(v)).count();
+    let passes = integer_settings(definition).len() * GENERIC_SETS.len();
+    // Per pass: the initial unknowns' two references, the instance the inputs and start values
+    // are tried on and one per parameter; the values' reference, later and one per parameter.
+    let initial = 3 + reals(&|v| matches!(table.slots[v].role, Role::Parameter(_)) && table.variables[v].causality == Causality::Parameter);
+    let value = 2 + reals(&|v| table.variables[v].causality == Causality::Parameter);
+    (passes * (initial + if values { value } else { 0 })) as u64
+}
+
+/// Finds the dependencies every description lists ([`initial_dependencies`], and
+/// [`value_dependencies`] for FMI 3.0 where `values`) ahead of writing them, calling `probed`
+/// after each instance it makes ([`probes`] of them): the one part of packaging that grows
+/// with a model's size, to show progress on.
+pub fn probe(definition: &Definition, values: bool, probed: &dyn Fn()) {
+    definition.initial.get_or_init(|| probe_initial_dependencies(definition, probed));
+    if values {
+        definition.values.get_or_init(|| probe_value_dependencies(definition, probed));
+    }
 }
 
 /// Per unknown (a variable index), the knowns it depends on.
@@ -250,11 +285,12 @@ pub fn is_initial_unknown(role: Role) -> bool {
 /// try; it is listed for every initial unknown that depends on another parameter — a superset,
 /// which is what the standard asks of a dependency list.
 pub fn initial_dependencies(definition: &Definition) -> Result<&Dependencies> {
-    definition.initial.get_or_init(|| probe_initial_dependencies(definition)).as_ref().map_err(Clone::clone)
+    definition.initial.get_or_init(|| probe_initial_dependencies(definition, &|| {})).as_ref().map_err(Clone::clone)
 }
 
-/// [`initial_dependencies`], by trying each known's change on fresh instances.
-fn probe_initial_dependencies(definition: &Definition) -> Result<Dependencies> {
+/// [`initial_dependencies`], by trying each known's change on fresh instances, `probed`
+/// called after each.
+fn probe_initial_dependencies(definition: &Definition, probed: &dyn Fn()) -> Result<Dependencies> {
     let table = &definition.table;
     let is_known = |v: usize| matches!(table.variables[v].causality, Causality::Parameter | Causality::Input);
     let reals: Vec<usize> = (0..table.variables.len()).filter(|&v| table.slots[v].ty == Type::Real && is_known(v)).collect();
@@ -269,6 +305,7 @@ fn probe_initial_dependencies(definition: &Definition) -> Result<Dependencies> {
         }
         let changes: Vec<(Role, f64)> = reals.iter().zip(values).map(|(&v, &x)| (table.slots[v].role, x)).collect();
         unit.set_reals(&changes).map_err(unprobed)?;
+        probed();
         Ok(unit)
     };
     let read = |unit: &mut AnyUnit| -> Vec<f64> { unknowns.iter().map(|&v| unit.real(table.slots[v].role)).collect() };
@@ -323,4 +360,22 @@ fn probe_initial_dependencies(definition: &Definition) -> Result<Dependencies> {
         deps.sort();
     }
     Ok(dependencies)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The progress bar's length is the number of instances the probes make, for every shipped
+    /// unit, with and without FMI 3.0's value dependencies.
+    #[test]
+    fn probes_counts_the_instances() {
+        for values in [false, true] {
+            for definition in Definition::shipped() {
+                let made = std::cell::Cell::new(0);
+                probe(&definition, values, &|| made.set(made.get() + 1));
+                assert_eq!(made.get(), probes(&definition, values), "{}", definition.name());
+            }
+        }
+    }
 }
