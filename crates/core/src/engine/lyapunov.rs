@@ -38,9 +38,16 @@ pub struct Sylvester {
     scale_a: Vec<f64>,
     scale_b: Vec<f64>,
     operator: Operator,
-    /// `Ã` and `B̃ᵀ` in double-double, for the residuals.
-    a_wide: DMatrix<TwoFloat>,
-    b_wide: DMatrix<TwoFloat>,
+    /// The nonzeros of `Ã` by rows and of `B̃ᵀ` by columns, in double-double, for the
+    /// residuals: a model's matrices are sparse (a chain's is banded), and the residual's
+    /// products then cost their nonzeros, not `n²m + nm²`.
+    a_rows: Vec<Vec<(usize, TwoFloat)>>,
+    b_columns: Vec<Vec<(usize, TwoFloat)>>,
+}
+
+/// The nonzero entries of each row of `m`, ascending.
+fn nonzero_rows(m: &DMatrix<f64>) -> Vec<Vec<(usize, TwoFloat)>> {
+    m.row_iter().map(|row| row.iter().enumerate().filter(|(_, v)| **v != 0.0).map(|(j, &v)| (j, TwoFloat::from(v))).collect()).collect()
 }
 
 impl Sylvester {
@@ -62,8 +69,9 @@ impl Sylvester {
         } else {
             Operator::schur(&a, &b)
         };
-        let (a_wide, b_wide) = (a.map(TwoFloat::from), b.transpose().map(TwoFloat::from));
-        Sylvester { a, b, scale_a, scale_b, operator, a_wide, b_wide }
+        // B̃ᵀ's columns are B̃'s rows.
+        let (a_rows, b_columns) = (nonzero_rows(&a), nonzero_rows(&b));
+        Sylvester { a, b, scale_a, scale_b, operator, a_rows, b_columns }
     }
 
     /// `X`, or `None` if `A` and `-B` share an eigenvalue.
@@ -72,10 +80,8 @@ impl Sylvester {
         let c = DMatrix::from_fn(n, m, |i, j| c[(i, j)] / (self.scale_a[i] * self.scale_b[j]));
         let solve = |rhs: &DMatrix<f64>| self.operator.solve(rhs);
         let mut x = solve(&c)?;
-        let c_wide = c.map(TwoFloat::from);
         for _ in 0..REFINEMENTS {
-            let x_wide = x.map(TwoFloat::from);
-            let residual = (&c_wide + &self.a_wide * &x_wide + &x_wide * &self.b_wide).map(f64::from);
+            let residual = self.residual(&c, &x);
             let correction = solve(&residual)?;
             // Done when the correction moves no entry by half an ulp, but for entries below ε²
             // of the largest: those that are 0 by symmetry (E[z ż]) keep moving by roundoff.
@@ -87,6 +93,16 @@ impl Sylvester {
             }
         }
         Some(DMatrix::from_fn(n, m, |i, j| x[(i, j)] * self.scale_a[i] * self.scale_b[j]))
+    }
+
+    /// `C̃ + Ã X + X B̃ᵀ` in double-double, rounded once.
+    fn residual(&self, c: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
+        let zero = TwoFloat::from(0.0);
+        DMatrix::from_fn(c.nrows(), c.ncols(), |i, j| {
+            let left = self.a_rows[i].iter().fold(zero, |sum, &(l, a)| sum + a * x[(l, j)]);
+            let right = self.b_columns[j].iter().fold(zero, |sum, &(l, b)| sum + TwoFloat::from(x[(i, l)]) * b);
+            f64::from(TwoFloat::from(c[(i, j)]) + left + right)
+        })
     }
 }
 
