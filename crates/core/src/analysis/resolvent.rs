@@ -72,16 +72,15 @@ impl Resolvent {
         let mut xr = self.bv.clone();
         let mut xi: Vec<f64> = self.bz.iter().map(|z| -z / omega).collect();
         for j in 0..n.saturating_sub(1) {
-            let (pr, pi) = (mr[j * n + j], mi[j * n + j]);
-            let (qr, qi) = (mr[(j + 1) * n + j], mi[(j + 1) * n + j]);
-            if qr * qr + qi * qi > pr * pr + pi * pi {
+            let (mut pivot, mut below) = ((mr[j * n + j], mi[j * n + j]), (mr[(j + 1) * n + j], mi[(j + 1) * n + j]));
+            if below.0 * below.0 + below.1 * below.1 > pivot.0 * pivot.0 + pivot.1 * pivot.1 {
                 swap_rows(&mut mr, n, j, j);
                 swap_rows(&mut mi, n, j, j);
                 swap_rows(&mut xr, width, j, 0);
                 swap_rows(&mut xi, width, j, 0);
+                (pivot, below) = (below, pivot);
             }
-            let (pr, pi) = (mr[j * n + j], mi[j * n + j]);
-            let (qr, qi) = (mr[(j + 1) * n + j], mi[(j + 1) * n + j]);
+            let ((pr, pi), (qr, qi)) = (pivot, below);
             if qr == 0.0 && qi == 0.0 {
                 continue;
             }

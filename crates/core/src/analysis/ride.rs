@@ -113,6 +113,25 @@ impl Rms {
     }
 }
 
+/// The `(output, weighted)` pairs a quadrature integrates, with their distinct outputs (each
+/// cluster's transfer functions are formed once per output) and each pair's row among them:
+/// found once, used at every frequency.
+struct Requests {
+    list: Vec<(usize, bool)>,
+    outputs: Vec<usize>,
+    rows: Vec<usize>,
+}
+
+impl Requests {
+    fn new(list: Vec<(usize, bool)>) -> Requests {
+        let mut outputs: Vec<usize> = list.iter().map(|r| r.0).collect();
+        outputs.sort_unstable();
+        outputs.dedup();
+        let rows = list.iter().map(|r| outputs.partition_point(|&o| o < r.0)).collect();
+        Requests { list, outputs, rows }
+    }
+}
+
 /// Two clusters whose profiles correlate: on one profile (one track, or identical tracks),
 /// or on two isotropic tracks (`across`, weighed by their coherence); `a`'s delay less `b`'s.
 struct ClusterPair {
@@ -272,11 +291,11 @@ impl Ride {
     /// One-sided power spectral density (per Hz) of output `output` at `f` Hz, optionally
     /// weighted: `G(f) = 2 q Σ_groups |Σ_j e^{-iωτ_j} H_j(ω)|² |W(f)|²`.
     pub fn psd(&self, output: usize, f: f64, weighted: bool) -> f64 {
-        2.0 * self.intensity * self.spectra(&[(output, weighted)], 2.0 * PI * f)[0]
+        2.0 * self.intensity * self.spectra(&Requests::new(vec![(output, weighted)]), 2.0 * PI * f)[0]
     }
 
     /// `Σ_groups |Σ_j e^{-iωτ_j} H_j(ω)|² |W|²` at `omega` rad/s for each (output, weighted).
-    fn spectra(&self, requests: &[(usize, bool)], omega: f64) -> Vec<f64> {
+    fn spectra(&self, requests: &Requests, omega: f64) -> Vec<f64> {
         let (mut smooth, cross) = self.spectra_parts(requests, omega);
         let at = omega.max(1e-9);
         let phases: Vec<Complex<f64>> = self.oscillating.iter().map(|pair| Complex::from_polar(2.0, -at * pair.delay)).collect();
@@ -291,13 +310,9 @@ impl Ride {
     /// in `oscillating` (delays differing by `Δτ`), the smooth factor `P = H_a conj(H_b) γ
     /// |W|²` of its cross term `2 Re(P e^{-iωΔτ})`, row-major per request. One resolvent
     /// and one coherence serve every request.
-    fn spectra_parts(&self, requests: &[(usize, bool)], omega: f64) -> (Vec<f64>, Vec<Complex<f64>>) {
+    fn spectra_parts(&self, requests: &Requests, omega: f64) -> (Vec<f64>, Vec<Complex<f64>>) {
         let omega = omega.max(1e-9);
-        // Each cluster's transfer function from its roads' velocity, once per output.
-        let mut outputs: Vec<usize> = requests.iter().map(|r| r.0).collect();
-        outputs.sort_unstable();
-        outputs.dedup();
-        let h = self.resolvent.at(&outputs, omega);
+        let h = self.resolvent.at(&requests.outputs, omega);
         let clusters = self.clusters.len();
         let weight = weighting::wk(omega / (2.0 * PI)).norm_sqr();
         // The coherence of two tracks at this spatial frequency (waviness 2); on one track 1.
@@ -306,11 +321,10 @@ impl Ride {
             Tracks::Identical | Tracks::Independent => 1.0,
         };
         let gamma = |pair: &ClusterPair| if pair.across { across } else { 1.0 };
-        let mut smooth = Vec::with_capacity(requests.len());
-        let mut cross = Vec::with_capacity(requests.len() * self.oscillating.len());
-        for &(output, weighted) in requests {
+        let mut smooth = Vec::with_capacity(requests.list.len());
+        let mut cross = Vec::with_capacity(requests.list.len() * self.oscillating.len());
+        for (&(_, weighted), &row) in requests.list.iter().zip(&requests.rows) {
             let w = if weighted { weight } else { 1.0 };
-            let row = outputs.binary_search(&output).expect("listed");
             let sums = &h[row * clusters..(row + 1) * clusters];
             let own: f64 = sums.iter().map(|s| s.norm_sqr()).sum::<f64>()
                 + self.aligned.iter().map(|pair| 2.0 * (sums[pair.a] * sums[pair.b].conj()).re * gamma(pair)).sum::<f64>();
@@ -371,8 +385,8 @@ impl Ride {
         if asked.is_empty() {
             return copy(out);
         }
-        let requested: Vec<(usize, bool)> = asked.iter().map(|&i| requests[i]).collect();
-        let n = requested.len();
+        let requested = Requests::new(asked.iter().map(|&i| requests[i]).collect());
+        let n = requested.list.len();
         // Where the covariance answered for most, the panels are made for the rest here.
         let panels = if self.breakpoints.is_empty() {
             std::borrow::Cow::Owned(breakpoints(&self.state_space, &self.natural, self.band_omega))
