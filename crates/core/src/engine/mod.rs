@@ -292,6 +292,7 @@ fn generic_advance(d: &Discrete, z: &mut [f64], slopes: Option<&[f64]>, next: &m
 /// the next state and the broadcast entries of `z` in registers throughout. Its `SLOPED`
 /// edition is the one [`Discrete::advance`] calls with slopes: with them held, the step makes
 /// no call and needs no frame.
+#[inline(always)]
 fn fixed_advance<const SLOPED: bool, const P: usize, const N: usize, const C: usize, const Q: usize, const R: usize>(
     d: &Discrete,
     z: &mut [f64],
@@ -316,6 +317,21 @@ fn fixed_advance<const SLOPED: bool, const P: usize, const N: usize, const C: us
         fixed_product::<Q, R, C>(rows, z, out, false);
     }
     true
+}
+
+/// [`Discrete::advance`] for a discretization of the sizes of [`fixed_advance`], called where
+/// the caller's own code is of fixed sizes: inlined there, with no call through a pointer.
+#[inline(always)]
+pub(crate) fn fixed_step<const P: usize, const N: usize, const C: usize, const Q: usize, const R: usize>(
+    d: &Discrete,
+    z: &mut [f64],
+    slopes: Option<&[f64]>,
+    then: Option<Then>,
+) -> bool {
+    match slopes {
+        None => fixed_advance::<false, P, N, C, Q, R>(d, z, None, &mut [], then),
+        Some(_) => fixed_advance::<true, P, N, C, Q, R>(d, z, slopes, &mut [], then),
+    }
 }
 
 /// The steps (inputs held, inputs sloped) for `states` states over `columns` columns of `z`,

@@ -1,11 +1,11 @@
-//! The coarse test of a whole step (see [`super::Piecewise::whole_step`]): the switches'
-//! arguments, the intervals a region keeps them in, and a bound of `‖D⁻¹ ẍ‖` over the step
-//! from quantities the step computes anyway.
+//! What the coarse test of a whole step (see [`super::whole`]) is made of: the switches'
+//! arguments, the intervals a region keeps them in, and what its bound of `‖D⁻¹ ẍ‖` over the
+//! step needs of a region's system.
 
 use nalgebra::DMatrix;
 
 use super::ROUNDOFF;
-use super::regions::{Law, Part, System};
+use super::regions::{Law, Part};
 use crate::model::Curve;
 
 /// The switching functions' arguments (a law's extension, extension rate or contact force,
@@ -19,8 +19,13 @@ pub(super) struct Arguments {
     entries: Vec<(usize, f64)>,
     /// Where each argument's entries end.
     ends: Vec<usize>,
-    /// The arguments whose rows read an input: the others are the state's alone.
-    reading_inputs: Vec<usize>,
+    /// The arguments whose laws read an input (the same in every region): the others are the
+    /// state's alone.
+    pub(super) reading: Vec<usize>,
+    /// Their rows over `z = [x, u]`, one after another: the whole step's sums (see
+    /// [`super::whole::Packed`]), whose lengths do not hang on the entries (the zeros add
+    /// nothing).
+    pub(super) reading_rows: Vec<f64>,
     /// Per argument `a`: `[low, high]` such that its switches are `a - low` and `high - a`
     /// (the same values as their rows' products), infinite where no switch bounds it.
     pub(super) bounds: Vec<(f64, f64)>,
@@ -29,11 +34,13 @@ pub(super) struct Arguments {
 }
 
 impl Arguments {
-    /// Adds an argument with `row` over `w = [x, u, 1]`, the inputs at `inputs`, its interval
-    /// unbounded, its weight `weight`.
-    pub(super) fn push(&mut self, row: &[f64], inputs: std::ops::Range<usize>, weight: f64) {
-        if row[inputs].iter().any(|x| *x != 0.0) {
-            self.reading_inputs.push(self.ends.len());
+    /// Adds an argument with `row` over `w = [x, u, 1]`, of a law that reads the inputs if
+    /// `reads` (then `row` is zero from `columns` on), its interval unbounded, its weight
+    /// `weight`.
+    pub(super) fn push(&mut self, row: &[f64], reads: Option<usize>, weight: f64) {
+        if let Some(columns) = reads {
+            self.reading.push(self.ends.len());
+            self.reading_rows.extend_from_slice(&row[..columns]);
         }
         self.entries.extend(row.iter().copied().enumerate().filter(|(_, x)| *x != 0.0));
         self.ends.push(self.entries.len());
@@ -51,21 +58,6 @@ impl Arguments {
         }
     }
 
-    /// [`Arguments::evaluate`] where `products` hold this region's products at a `w` of the
-    /// same state and other inputs: an argument of the state alone is its cell there (the
-    /// same sum in the same order, so the same bits: the zeros add nothing), the others are
-    /// summed.
-    #[inline]
-    pub(super) fn evaluate_beside(&self, w: &[f64], products: &[f64], cells: &[usize], values: &mut [f64]) {
-        for (value, &cell) in values.iter_mut().zip(cells) {
-            *value = products[cell];
-        }
-        for &k in &self.reading_inputs {
-            let start = if k == 0 { 0 } else { self.ends[k - 1] };
-            values[k] = self.entries[start..self.ends[k]].iter().map(|&(j, x)| x * w[j]).sum();
-        }
-    }
-
     /// Argument `k`'s row, `columns` long.
     #[cfg(test)]
     fn row(&self, k: usize, columns: usize) -> Vec<f64> {
@@ -80,14 +72,14 @@ impl Arguments {
 #[derive(Debug)]
 pub(super) struct Coarse {
     /// `1 / d_i` per state.
-    inverse_scale: Vec<f64>,
+    pub(super) inverse_scale: Vec<f64>,
     /// `L ≥ ‖D⁻¹ A D‖₂`.
-    lipschitz: f64,
+    pub(super) lipschitz: f64,
     /// `‖D⁻¹ B_j‖` per input.
-    slopes: Vec<f64>,
-    /// `1 +` a bound of the relative roundoff of [`System::second_derivative_bound`]'s sums,
+    pub(super) slopes: Vec<f64>,
+    /// `1 +` a bound of the relative roundoff of [`super::whole::Parts::bound`]'s sums,
     /// square root and products.
-    rounding: f64,
+    pub(super) rounding: f64,
 }
 
 impl Coarse {
@@ -104,26 +96,6 @@ impl Coarse {
         let slopes = (0..m).map(|j| (0..n).map(|i| (b[(i, j)] / scale[i]).powi(2)).sum::<f64>().sqrt() * (1.0 + 1e-12)).collect();
         let rounding = 1.0 + ROUNDOFF * (n + m + 4) as f64;
         Coarse { inverse_scale: scale.iter().map(|d| 1.0 / d).collect(), lipschitz, slopes, rounding }
-    }
-}
-
-impl System {
-    /// `J`, a bound of `‖D⁻¹ ẍ‖` anywhere on a whole step in this region, from its end: `ẍ(t)
-    /// = e^{A (t - h)} ẍ(h)` (the inputs' second derivative is zero), so `‖D⁻¹ ẍ(t)‖ ≤ e^{ν (h
-    /// - t)} ‖D⁻¹ ẍ(h)‖`, the bound of the module's documentation run backwards from the end;
-    /// and `ẍ = A ẋ + B u̇` makes `‖D⁻¹ ẍ(h)‖ ≤ L ‖D⁻¹ ẋ(h)‖ + Σ_j ‖D⁻¹ B_j‖ |u̇_j|`. `ẋ(h)` is
-    /// the end's velocities, `x[dof..]`, and its accelerations, which the step's products hold
-    /// at `accelerations` (to within their rounding, as every product here).
-    #[inline]
-    pub(super) fn second_derivative_bound(&self, x: &[f64], ends: &[f64], accelerations: &[usize], du: Option<&[f64]>) -> f64 {
-        let coarse = &self.coarse;
-        let dof = accelerations.len();
-        let (low, high) = coarse.inverse_scale.split_at(dof);
-        let velocities = x[dof..2 * dof].iter().zip(low).map(|(v, d)| (v * d) * (v * d));
-        let accelerations = accelerations.iter().zip(high).map(|(&k, d)| (ends[k] * d) * (ends[k] * d));
-        let squares = velocities.chain(accelerations).sum::<f64>();
-        let slopes = du.map_or(0.0, |du| coarse.slopes.iter().zip(du).map(|(c, d)| c * d.abs()).sum::<f64>());
-        (coarse.lipschitz * squares.sqrt() + slopes) * coarse.rounding
     }
 }
 
@@ -159,22 +131,6 @@ pub(super) fn cells(outputs: &[Option<usize>], first_own: usize) -> (Vec<usize>,
         })
         .collect();
     (cells, own)
-}
-
-/// The coarse test: whether every switch, of an argument `a` in `[low, high]` with its values
-/// `start` at a piece's start and in `ends` at `cells` at its end, is at least its reach `r`
-/// times `J` ([`System::second_derivative_bound`]) at both.
-#[inline]
-pub(super) fn stays_inside(arguments: &Arguments, reach: &[f64], start: &[f64], ends: &[f64], cells: &[usize], j: f64) -> bool {
-    let data = arguments.bounds.iter().zip(reach).zip(start).zip(cells);
-    data.into_iter().fold(true, |inside, (((&(low, high), &r), &a0), &cell)| {
-        let a1 = ends[cell];
-        // The lesser and the greater, a NaN in either place (a comparison with it is false),
-        // where a test below fails it.
-        let (least, most) = if a0 < a1 { (a0, a1) } else { (a1, a0) };
-        let need = r * j;
-        inside & (least - low >= need) & (high - most >= need)
-    })
 }
 
 #[cfg(test)]
@@ -222,7 +178,8 @@ mod tests {
                 let mut w = p.w.clone();
                 w[n..n + m].iter_mut().for_each(|u| *u += 0.37);
                 let (mut beside, mut summed) = (vec![0.0; p.argument_cells.len()], vec![0.0; p.argument_cells.len()]);
-                system.arguments.evaluate_beside(&w, ends.as_flattened(), &p.argument_cells, &mut beside);
+                let packed = p.recent.as_ref().and_then(|r| r.piece.packed.as_ref()).expect("the recent piece's packed data");
+                packed.parts(p.sizes).arguments_beside(&w[..n + m], ends.as_flattened(), &mut beside);
                 system.arguments.evaluate(&w, &mut summed);
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&beside), bits(&summed), "{name} in region {:?}", p.region());

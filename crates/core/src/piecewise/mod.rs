@@ -31,12 +31,13 @@ use crate::engine::{Discrete, LANES, panels_for};
 use crate::error::{Error, Result};
 use crate::model::{Model, Quantity};
 use crate::simulator::{Known, Unknown, partial_entry};
-use coarse::stays_inside;
 use regions::{Law, Part, Switch, System, Terms, argument_rows, carried};
+use whole::{Packed, Sizes, WholeStep};
 
 mod coarse;
 mod indicators;
 mod regions;
+mod whole;
 
 /// Per law: the stiffness segment, the damping segment, and 1 in contact (0 lifted off).
 pub type Region = Vec<u16>;
@@ -111,12 +112,8 @@ struct Piece {
     /// of its row, what the piece's roundoff in the state can move it by (see
     /// [`Piecewise::verdict`]).
     carry: Vec<Vec<f64>>,
-    /// Per argument of the system (for both its switches), `r_i` (see [`stays_inside`]) such
-    /// that `min(s_i(0), s_i(δ)) ≥ r_i J`, for any `J ≥
-    /// ‖D⁻¹ ẍ(0)‖`, proves that `s_i` stays at or above zero over the piece: the bound of the
-    /// module's documentation with `|w·ẍ(0)| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖`, coarser than the full one
-    /// and cheap enough for every step (see [`Piecewise::whole_step`]).
-    reach: Vec<f64>,
+    /// The coarse test's data, for a whole step's piece (level 0).
+    packed: Option<Packed>,
 }
 
 /// The nonlinear part of a running model: its laws, present region and the regions' systems.
@@ -164,6 +161,9 @@ pub struct Piecewise {
     /// The ends of a piece in [`Piecewise::cover`]'s whole-step test.
     ends_scratch: Vec<[f64; LANES]>,
     terms: Terms,
+    sizes: Sizes,
+    /// [`Piecewise::whole_step`]'s code for [`Piecewise::sizes`].
+    whole: WholeStep,
 }
 
 impl Piecewise {
@@ -208,6 +208,9 @@ impl Piecewise {
             })
             .collect();
         let (argument_cells, hidden_arguments) = coarse::cells(&argument_outputs, products.len());
+        let reading = coarse::argument_parts(&laws).filter(|&(l, part)| laws[l].reads_inputs(part, n..n + m)).count();
+        let sizes = Sizes { states: n, inputs: m, dof, arguments: argument_outputs.len(), reading };
+        let (whole, _fixed) = whole::chosen(sizes, products.len() + hidden_arguments.len());
         let ends_len = LANES * panels_for(products.len() + hidden_arguments.len());
         let mut piecewise = Piecewise {
             model: model.clone(),
@@ -235,6 +238,8 @@ impl Piecewise {
             ends_scratch: vec![[0.0; LANES]; ends_len / LANES],
             ends_len,
             terms: Terms::new(n),
+            sizes,
+            whole,
         };
         piecewise.w[n + m] = 1.0;
         piecewise.region = piecewise.region_at(&piecewise.w.clone());
@@ -315,55 +320,17 @@ impl Piecewise {
         Ok(())
     }
 
-    /// The step in one piece where the coarse bound of [`Piece::reach`] proves it crosses
+    /// The step in one piece where the coarse bound of [`whole::Parts::inside`] proves it crosses
     /// nothing: what most steps are, with no search and nothing allocated. `du` holds the
     /// inputs' slopes where any is not zero. Whether it was taken (else `z` is unchanged, and
     /// `ends` may have been written); it gives what [`Piecewise::cover`] gives, whose first
     /// piece takes the same test first.
     #[inline]
     pub fn whole_step(&mut self, z: &mut [f64], du: Option<&[f64]>, h: f64, ends: &mut [[f64; LANES]]) -> bool {
-        let Some(recent) = &self.recent else { return false };
-        if recent.key != h.to_bits() {
-            return false;
+        match &self.recent {
+            Some(recent) if recent.key == h.to_bits() => (self.whole)(self, z, du, h, ends),
+            _ => false,
         }
-        let (n, m) = (self.states, self.inputs);
-        let (system, piece) = (&recent.system, &recent.piece);
-        let w = &mut self.w;
-        // After a step the products hold most of the arguments at its end, which is this
-        // step's start where nothing but the inputs moved since (see [`Piecewise::state_set`]).
-        let beside = std::mem::take(&mut self.ends_at_w);
-        w[n..n + m].copy_from_slice(&z[n..n + m]);
-        if beside {
-            system.arguments.evaluate_beside(w, ends.as_flattened(), &self.argument_cells, &mut self.arguments_at_start);
-        } else {
-            w[..n].copy_from_slice(&z[..n]);
-            system.arguments.evaluate(w, &mut self.arguments_at_start);
-        }
-        if let Some(du) = du {
-            self.slopes[..m].copy_from_slice(du);
-        }
-        // With the inputs held, the ends at the new state come with the step.
-        let then = du.is_none().then_some((&system.ends, &mut *ends));
-        if !piece.discrete.advance(w, du.is_some().then_some(&self.slopes), &mut self.scratch, then) {
-            return false;
-        }
-        if let Some(du) = du {
-            for i in 0..m {
-                w[n + i] = z[n + i] + du[i] * h;
-            }
-            system.ends.multiply(w, ends, false);
-        }
-        let ends = ends.as_flattened();
-        let j = system.second_derivative_bound(w, ends, &self.accelerations, du);
-        if !stays_inside(&system.arguments, &piece.reach, &self.arguments_at_start, ends, &self.argument_cells, j) {
-            return false;
-        }
-        z[..n].copy_from_slice(&w[..n]);
-        if du.is_some() {
-            z[n..n + m].copy_from_slice(&w[n..n + m]);
-        }
-        self.ends_at_w = true;
-        true
     }
 
     /// Makes the whole-step piece of the present region for `h` the recent one.
@@ -468,12 +435,13 @@ impl Piecewise {
 
     /// [`Piecewise::whole_step`]'s test of the piece from `self.w` to `self.next`.
     fn proved_whole(&mut self, system: &System, piece: &Piece, sloped: bool) -> bool {
+        let Some(packed) = &piece.packed else { return false };
+        let parts = packed.parts(self.sizes);
         system.arguments.evaluate(&self.w, &mut self.arguments_at_start);
         system.ends.multiply(&self.next, &mut self.ends_scratch, false);
         let ends = self.ends_scratch.as_flattened();
         let du = sloped.then_some(&self.slopes[..self.inputs]);
-        let j = system.second_derivative_bound(&self.next, ends, &self.accelerations, du);
-        stays_inside(&system.arguments, &piece.reach, &self.arguments_at_start, ends, &self.argument_cells, j)
+        parts.inside(&self.arguments_at_start, ends, parts.bound(&self.next, ends, du))
     }
 
     /// Whether no switching function of `system` reaches zero over the piece from `self.w` to
@@ -544,7 +512,7 @@ impl Piecewise {
         // `|s''| ≤ ‖D w‖ ‖D⁻¹ ẍ(0)‖ (1 + growth)` (with its roundoff), and the chord's least
         // value less `|s''| δ² / 8`.
         let coarse = (1.0 + bound.growth) * (1.0 + 4.0 * ROUNDOFF) * bound.half_square / 4.0;
-        let reach = system.arguments.weights.iter().map(|w| w * coarse).collect();
+        let reach: Vec<f64> = system.arguments.weights.iter().map(|w| w * coarse).collect();
         let (n, m) = (self.states, self.inputs);
         let mut magnitudes = DMatrix::zeros(n, n + 2 * m + 1);
         let (phi, gamma) = discrete.matrices();
@@ -552,7 +520,8 @@ impl Piecewise {
         magnitudes.columns_mut(n, m + 1).copy_from(&gamma.abs());
         magnitudes.columns_mut(n + m + 1, m).copy_from(&discrete.slope_matrix().columns(0, m).abs());
         let carry = system.switches.iter().map(|s| carried(&s.row[..n], &magnitudes)).collect();
-        let piece = Arc::new(Piece { discrete, bound, carry, reach });
+        let packed = (level == 0).then(|| Packed::new(system, &reach, &self.argument_cells, &self.accelerations, self.sizes));
+        let piece = Arc::new(Piece { discrete, bound, carry, packed });
         if self.pieces.len() == MOST_PIECES_KEPT {
             self.pieces.clear();
         }

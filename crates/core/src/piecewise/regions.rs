@@ -71,7 +71,7 @@ pub(super) struct System {
     pub(super) nu: f64,
     /// What the switches are functions of.
     pub(super) arguments: Arguments,
-    /// What [`System::second_derivative_terms`] needs.
+    /// What the coarse test's bound needs (see [`super::whole::Parts::bound`]).
     pub(super) coarse: Coarse,
 }
 
@@ -294,10 +294,10 @@ impl Piecewise {
             }
             switches.push(Switch { weight, scaled, row, law, part, to, drift: Vec::new() });
         };
-        let mut argument = |row: &[f64], arguments: &mut Arguments| {
+        let mut argument = |row: &[f64], reads: bool, arguments: &mut Arguments| {
             let mut row = row.to_vec();
             row[n + m] = 0.0;
-            arguments.push(&row, n..n + m, weight_of(&row));
+            arguments.push(&row, reads.then_some(n + m), weight_of(&row));
             rows.push(row);
         };
         for (l, law) in self.laws.iter().enumerate() {
@@ -307,7 +307,7 @@ impl Piecewise {
                 [(Part::Stiffness, &law.extension), (Part::Damping, &law.rate)].into_iter().zip(curves.into_iter().zip(&segments))
             {
                 let Some(curve) = curve.filter(|c| !c.breakpoints.is_empty()) else { continue };
-                argument(row, &mut arguments);
+                argument(row, law.reads_inputs(part, n..n + m), &mut arguments);
                 if i > 0 {
                     add(shifted(row, 1.0, -curve.breakpoints[i - 1]), 1.0, l, part, (i - 1) as u16, &mut arguments);
                 }
@@ -320,7 +320,7 @@ impl Piecewise {
                 let (k, k0) = (law.stiffness.slopes[segments[0]], law.stiffness.offsets[segments[0]]);
                 let (c, c0) = law.damping.as_ref().map_or((0.0, 0.0), |d| (d.slopes[segments[1]], d.offsets[segments[1]]));
                 let mut row: Vec<f64> = law.extension.iter().zip(&law.rate).map(|(e, v)| -(k * e + (c + law.rayleigh) * v)).collect();
-                argument(&row, &mut arguments);
+                argument(&row, law.reads_inputs(Part::Contact, n..n + m), &mut arguments);
                 row[n + m] += load - k0 - c0;
                 let touching = region[3 * l + 2] == 1;
                 if !touching {
@@ -334,6 +334,17 @@ impl Piecewise {
 }
 
 impl Law {
+    /// Whether the argument of `part` reads an input (`inputs` in its rows) in any region: the
+    /// law's extension or extension rate does, or both for the contact.
+    pub(super) fn reads_inputs(&self, part: Part, inputs: std::ops::Range<usize>) -> bool {
+        let reads = |row: &[f64]| row[inputs.clone()].iter().any(|x| *x != 0.0);
+        match part {
+            Part::Stiffness => reads(&self.extension),
+            Part::Damping => reads(&self.rate),
+            Part::Contact => reads(&self.extension) || reads(&self.rate),
+        }
+    }
+
     /// `f_k(e) + f_c(ė)` with the element's Rayleigh term.
     pub(super) fn force(&self, e: f64, v: f64) -> f64 {
         self.stiffness.value(e) + self.damping.as_ref().map_or(0.0, |d| d.value(v)) + self.rayleigh * v
