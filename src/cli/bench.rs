@@ -292,7 +292,7 @@ fn cycle_and_floor(fmu: &Fmu, model: &Model, repetitions: usize, iterations: usi
             }
         };
     }
-    sizes!((2, 3, 5), (4, 3, 10), (6, 3, 14), (8, 6, 26), (10, 9, 30), (14, 12, 49))
+    sizes!((2, 3, 5), (4, 3, 10), (4, 3, 11), (6, 3, 14), (8, 6, 26), (10, 9, 30), (14, 12, 49))
 }
 
 /// The cost of changing a tunable parameter before a step (a new Φ and Γ), per cycle.

@@ -118,6 +118,7 @@ fn kernel(rows: usize, columns: usize) -> (Kernel, bool) {
         (2, 6, 3),
         (2, 6, 7),
         (2, 6, 9),
+        (2, 7, 7),
         (2, 8, 6),
         (2, 8, 9),
         (2, 8, 14),
@@ -349,6 +350,7 @@ fn advance(states: usize, columns: usize, rows: usize) -> ([Advance; 2], bool) {
     fixed!(
         (1, 2, 5, 1, 3),
         (1, 4, 7, 2, 6),
+        (1, 4, 7, 2, 7),
         (1, 4, 8, 3, 10),
         (2, 6, 9, 2, 8),
         (2, 8, 14, 5, 18),
