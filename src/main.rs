@@ -8,6 +8,7 @@ use ridefmu::{cli, master};
 
 fn main() -> ExitCode {
     cli::restore_sigpipe();
+    cli::keep_freed_memory();
     master::stop_on_ctrl_c();
     let args: Vec<OsString> = std::env::args_os().collect();
     if args.len() == 1

@@ -145,6 +145,19 @@ pub fn command_line(args: Vec<OsString>) -> u8 {
     }
 }
 
+/// glibc hands each freed block of more than 128 KiB back to the kernel and faults the next one
+/// in page by page, which took a third of packaging a large model: probing its structure forms
+/// its matrices, megabytes each, once per parameter, as a sweep does per design. The tool keeps
+/// such blocks in its heap instead.
+pub fn keep_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: tuning the allocator, before the command's threads exist.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 256 << 20);
+    }
+}
+
 /// Rust ignores SIGPIPE, so printing into a closed pipe (`ridefmu ride … | head`) fails, and
 /// `println!` panics on it; a command-line tool ends quietly there, as with the default action.
 pub fn restore_sigpipe() {

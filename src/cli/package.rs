@@ -90,7 +90,7 @@ pub fn package_units(out: &Path, files: &[PathBuf], names: &[String], platforms:
     say(format!("{:<22} {:<32} {:>9}  natural frequencies (rad/s)", "unit", "file (FMI 2.0; FMI 3.0 in fmi3/)", "size"));
     let mut packaged = Vec::new();
     for (definition, notes) in units {
-        probe_with_progress(&definition, true, quiet);
+        probe_with_progress(&definition, quiet);
         let path = package_with(&definition, Edition::Fmi2, &libraries, out)?;
         package_with(&definition, Edition::Fmi3, &libraries, &out.join("fmi3"))?;
         packaged.push((definition.clone(), path.clone()));
@@ -179,7 +179,7 @@ impl PackagedForRun {
     pub fn of(definition: &Definition, command: &str) -> Result<PackagedForRun> {
         let folder = std::env::temp_dir().join(format!("ridefmu-{command}-{}-{}", definition.name(), std::process::id()));
         let libraries = build_libraries(&[Platform::Linux64], true)?;
-        probe_with_progress(definition, false, false);
+        probe_with_progress(definition, false);
         let fmu = package_with(definition, Edition::Fmi2, &libraries, &folder)?;
         Ok(PackagedForRun { folder, fmu })
     }
@@ -191,19 +191,18 @@ impl Drop for PackagedForRun {
     }
 }
 
-/// Finds a unit's dependencies ahead of its descriptions (FMI 3.0's value dependencies too
-/// where `values`), with a progress bar on stderr once that has taken a second: it grows with
+/// Finds a unit's dependencies ahead of its descriptions, with a progress bar on stderr once that has taken a second: it grows with
 /// the model's size (indicatif draws nothing where stderr is not a terminal).
-fn probe_with_progress(definition: &Definition, values: bool, quiet: bool) {
-    let bar = ProgressBar::with_draw_target(Some(structure::probes(definition, values)), ProgressDrawTarget::hidden());
+fn probe_with_progress(definition: &Definition, quiet: bool) {
+    let bar = ProgressBar::with_draw_target(Some(structure::probes(definition)), ProgressDrawTarget::hidden());
     bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} instances of {msg} probed for its model structure, {eta} left")
+        ProgressStyle::with_template("{bar:40} {pos}/{len} steps of probing {msg} for its model structure, {eta} left")
             .expect("a valid template"),
     );
     bar.set_message(definition.name().to_string());
     let start = std::time::Instant::now();
     let shown = std::cell::Cell::new(quiet);
-    structure::probe(definition, values, &|| {
+    structure::probe(definition, &|| {
         bar.inc(1);
         if !shown.get() && start.elapsed().as_secs_f64() > 1.0 {
             bar.set_draw_target(ProgressDrawTarget::stderr());

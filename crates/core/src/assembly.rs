@@ -3,6 +3,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::error::{Error, Result};
 use crate::model::Geometry;
 
 use crate::model::{InputKind, Model, Quantity};
@@ -193,8 +194,30 @@ impl StateSpace {
         StateSpace { a, b, c, d }
     }
 
+    /// `parameters` with `changes` made, and their state space: every value within its bound,
+    /// the characteristics in order where `order`, the matrices finite.
+    pub fn checked(model: &Model, mut parameters: Vec<f64>, changes: &[(usize, f64)], order: bool) -> Result<(Vec<f64>, StateSpace)> {
+        for &(i, value) in changes {
+            let p = &model.parameters[i];
+            if !p.bound.admits(value) {
+                return Err(Error::NotPhysical { name: p.name.clone(), value, bound: p.bound.describe() });
+            }
+            parameters[i] = value;
+        }
+        if order {
+            model.check_characteristics(&parameters)?;
+        }
+        let state_space = StateSpace::new(model, &parameters);
+        if !state_space.is_finite() {
+            let names: Vec<String> = changes.iter().map(|&(i, v)| format!("{} = {v}", model.parameters[i].name)).collect();
+            return Err(Error::SingularSystem(names.join(", ")));
+        }
+        Ok((parameters, state_space))
+    }
+
     pub fn is_finite(&self) -> bool {
-        [&self.a, &self.b, &self.c, &self.d].iter().all(|m| m.iter().all(|x| x.is_finite()))
+        // Without an early exit, which would keep the test from being vectorized.
+        [&self.a, &self.b, &self.c, &self.d].iter().all(|m| m.iter().fold(true, |finite, x| finite & x.is_finite()))
     }
 }
 

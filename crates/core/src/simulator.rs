@@ -146,11 +146,33 @@ pub struct Simulator {
 
 impl Simulator {
     pub fn new(model: Arc<Model>) -> Simulator {
+        let parameters = model.defaults();
+        let state_space = StateSpace::new(&model, &parameters);
+        Simulator::build(model, parameters, state_space)
+    }
+
+    /// A fresh simulator with `changes` made to the defaults, as [`Simulator::new`] then
+    /// [`Simulator::set_parameters_in_any_order`] leave it, its matrices formed once: what a
+    /// probe of the model's structure makes by the thousand.
+    pub fn with_parameters_in_any_order(model: Arc<Model>, changes: &[(usize, f64)]) -> Result<Simulator> {
+        Simulator::with_parameters_checking(model, changes, false)
+    }
+
+    fn with_parameters_checking(model: Arc<Model>, changes: &[(usize, f64)], order: bool) -> Result<Simulator> {
+        let (parameters, state_space) = StateSpace::checked(&model, model.defaults(), changes, order)?;
+        let mut sim = Simulator::build(model, parameters, state_space);
+        if let Some(p) = &mut sim.piecewise {
+            p.locate(&sim.cells[..sim.layout.len()])?;
+        }
+        Ok(sim)
+    }
+
+    /// At rest, at `parameters` and their `state_space`.
+    fn build(model: Arc<Model>, parameters: Vec<f64>, state_space: StateSpace) -> Simulator {
         let n = model.states.len();
         let m = model.inputs.len();
-        let parameters = model.defaults();
         let sources = output_sources(&model);
-        let derived = Derived::new(StateSpace::new(&model, &parameters), &sources);
+        let derived = Derived::new(state_space, &sources);
         let layout = Layout { states: n, inputs: m };
         let piecewise = Piecewise::new(&model, &parameters).map(Box::new);
         // A nonlinear model's steps write its switching functions after the products.
@@ -203,23 +225,8 @@ impl Simulator {
     }
 
     fn set_parameters_checking(&mut self, changes: &[(usize, f64)], order: bool) -> Result<()> {
-        let mut candidate = self.parameters.clone();
-        for &(i, value) in changes {
-            let p = &self.model.parameters[i];
-            if !p.bound.admits(value) {
-                return Err(Error::NotPhysical { name: p.name.clone(), value, bound: p.bound.describe() });
-            }
-            candidate[i] = value;
-        }
-        if order {
-            self.model.check_characteristics(&candidate)?;
-        }
-        let state_space = StateSpace::new(&self.model, &candidate);
-        if !state_space.is_finite() {
-            let names: Vec<String> = changes.iter().map(|&(i, v)| format!("{} = {v}", self.model.parameters[i].name)).collect();
-            return Err(Error::SingularSystem(names.join(", ")));
-        }
-        self.parameters = candidate;
+        let (parameters, state_space) = StateSpace::checked(&self.model, self.parameters.clone(), changes, order)?;
+        self.parameters = parameters;
         // The same outputs are products for every parameter value: the cells keep their size.
         self.derived = Derived::new(state_space, &self.sources);
         self.modes = None;
@@ -535,9 +542,8 @@ impl Simulator {
         if !all_finite || !s.time.is_finite() {
             return Err(Error::Invalid("the saved state holds a value that is not finite".into()));
         }
-        let mut sim = Simulator::new(model);
         let changes: Vec<(usize, f64)> = s.parameters.iter().copied().enumerate().collect();
-        sim.set_parameters(&changes)?;
+        let mut sim = Simulator::with_parameters_checking(model, &changes, true)?;
         sim.start.copy_from_slice(&s.start);
         sim.cells[..s.state.len()].copy_from_slice(&s.state);
         sim.inputs_mut().copy_from_slice(&s.inputs);

@@ -179,7 +179,7 @@ mod tests {
     /// and a Sylvester equation against another matrix.
     #[test]
     fn the_schur_forms_solve_what_the_direct_solve_does() {
-        let model = crate::models::parse("chain", &chain(20)).expect("a valid model file");
+        let model = crate::models::parse("chain", &crate::models::chain(20)).expect("a valid model file");
         let ss = crate::assembly::StateSpace::new(&model, &model.defaults());
         let q = &ss.b * ss.b.transpose();
         let other = DMatrix::from_fn(7, 7, |i, j| {
@@ -198,31 +198,5 @@ mod tests {
             let largest = direct.amax();
             assert!((&direct - &schur).amax() <= 16.0 * f64::EPSILON * largest, "{:e} of {largest:e}", (&direct - &schur).amax());
         }
-    }
-
-    fn chain(n: usize) -> String {
-        let mut text = String::from("name = \"chain\"\n");
-        for i in 0..n {
-            let body = if i == 0 { "body".to_string() } else { format!("m{i}") };
-            text += &format!(
-                "[[coordinates]]\nbody = \"{body}\"\nmotion = \"bounce\"\ninertia = {{ name = \"{body}.mass\", default = {} }}\n",
-                40 + i % 7
-            );
-        }
-        text += &format!("[[roads]]\nname = \"road\"\nlabel = \"m{}\"\n", n - 1);
-        for i in 0..n - 1 {
-            let upper = if i == 0 { "body".to_string() } else { format!("m{i}") };
-            text += &format!(
-                "[[elements]]\nname = \"s{i}\"\nkind = \"suspension\"\ngeometry = {{ \"{upper}.z\" = 1, \"m{}.z\" = -1 }}\nstiffness = {}\ndamping = {}\n",
-                i + 1,
-                20000 + 500 * i,
-                800 + 40 * i
-            );
-        }
-        text += &format!(
-            "[[elements]]\nname = \"tire\"\nkind = \"tire\"\ngeometry = {{ \"m{}.z\" = 1 }}\nroad = \"road\"\nstiffness = 150000\n",
-            n - 1
-        );
-        text
     }
 }

@@ -57,8 +57,8 @@ pub fn model_description(definition: &Definition) -> Result<String> {
 /// The dependencies the ModelStructure lists: of the outputs and the state derivatives, on the
 /// states and inputs and on values (see [`value_dependencies`]), and of the initial unknowns.
 struct Structure<'a> {
-    outputs: (LinearDependencies, ValueDependencies),
-    derivatives: (LinearDependencies, ValueDependencies),
+    outputs: (LinearDependencies, &'a ValueDependencies),
+    derivatives: (LinearDependencies, &'a ValueDependencies),
     initial: &'a Dependencies,
 }
 

@@ -161,15 +161,56 @@ pub struct Car {
 
 impl Car {
     pub fn new(table: Arc<Table>, model: Arc<Model>) -> Car {
-        let sim = Simulator::new(model);
+        Car::on(table, Simulator::new(model))
+    }
+
+    /// A fresh instance with `changes` set, its matrices formed once (see
+    /// [`Simulator::with_parameters_in_any_order`]).
+    pub fn with(table: Arc<Table>, model: Arc<Model>, changes: &[(Role, f64)]) -> Result<Car> {
+        finite_changes(&table, changes)?;
+        let sim = Simulator::with_parameters_in_any_order(model, &parameter_changes(changes))?;
+        let mut car = Car::on(table, sim);
+        car.set_starts_and_inputs(changes)?;
+        Ok(car)
+    }
+
+    fn on(table: Arc<Table>, sim: Simulator) -> Car {
         let sources = sim.output_sources();
         let cell_of = table.output_of.iter().map(|&o| if o == NONE { NONE } else { sources[o as usize] }).collect();
         Car { table, sim, initialized: false, cell_of }
     }
 
+    /// The start values and inputs among `changes`, checked finite.
+    fn set_starts_and_inputs(&mut self, changes: &[(Role, f64)]) -> Result<()> {
+        for &(role, value) in changes {
+            match role {
+                Role::Start(j) => self.sim.set_start(j, value)?,
+                Role::Input(i) => self.sim.set_input(i, value)?,
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
     fn model(&self) -> &Model {
         self.sim.model()
     }
+}
+
+/// Refuses a change to a value that is not finite, naming its variable.
+fn finite_changes(table: &Table, changes: &[(Role, f64)]) -> Result<()> {
+    match changes.iter().find(|(_, value)| !value.is_finite()) {
+        Some(&(role, value)) => {
+            let name = &table.variables[table.with_role(role).expect("a role of the table")].name;
+            Err(Error::NotFinite { what: name.clone(), value })
+        }
+        None => Ok(()),
+    }
+}
+
+/// The parameters among `changes`, by their index in the model.
+fn parameter_changes(changes: &[(Role, f64)]) -> Vec<(usize, f64)> {
+    changes.iter().filter_map(|&(role, v)| if let Role::Parameter(i) = role { Some((i, v)) } else { None }).collect()
 }
 
 /// Reads the outputs with value references `vrs` from the simulator's `cells` through
@@ -226,28 +267,15 @@ impl Unit for Car {
     }
 
     fn set_reals(&mut self, changes: &[(Role, f64)]) -> Result<()> {
-        for &(role, value) in changes {
-            if !value.is_finite() {
-                let name = &self.table.variables[self.table.with_role(role).expect("a role of the table")].name;
-                return Err(Error::NotFinite { what: name.clone(), value });
-            }
-        }
-        let parameters: Vec<(usize, f64)> =
-            changes.iter().filter_map(|&(role, v)| if let Role::Parameter(i) = role { Some((i, v)) } else { None }).collect();
+        finite_changes(&self.table, changes)?;
+        let parameters = parameter_changes(changes);
         match parameters.is_empty() {
             true => {}
             false if self.initialized => self.sim.set_parameters(&parameters)?,
             false => self.sim.set_parameters_in_any_order(&parameters)?,
         }
         // Everything is checked: nothing below can fail.
-        for &(role, value) in changes {
-            match role {
-                Role::Start(j) => self.sim.set_start(j, value)?,
-                Role::Input(i) => self.sim.set_input(i, value)?,
-                _ => {}
-            }
-        }
-        Ok(())
+        self.set_starts_and_inputs(changes)
     }
 
     #[inline(always)]
@@ -355,5 +383,60 @@ impl Unit for Car {
         }
         let sim = Simulator::restore(self.sim.model().clone(), &snapshot)?;
         Ok(Car { table: self.table.clone(), sim, initialized: self.initialized, cell_of: self.cell_of.clone() })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmu::{Definition, Unit};
+
+    /// A car made with its parameters set ([`Car::with`], the matrices formed once) is the car
+    /// made at its defaults and then set, bit for bit: its saved state, outputs and state
+    /// derivatives, and after steps that hold and slope the inputs, for every shipped and
+    /// example car.
+    #[test]
+    fn a_car_made_with_its_parameters_is_the_one_made_then_set() {
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/models");
+        let examples = std::fs::read_dir(&folder).expect("the example model files").map(|entry| {
+            let path = entry.expect("an example model file").path();
+            Definition::from_resource(&path.display().to_string(), &std::fs::read_to_string(&path).expect("readable")).expect("valid")
+        });
+        for definition in Definition::shipped().into_iter().chain(examples) {
+            let Some(model) = definition.model() else { continue };
+            let table = &definition.table;
+            let probe = Car::new(table.clone(), model.clone());
+            // Every Real parameter, start value and input moved a little (a table's forces stay).
+            let changes: Vec<(Role, f64)> = table
+                .slots
+                .iter()
+                .filter(|s| s.ty == Type::Real && matches!(s.role, Role::Parameter(_) | Role::Start(_) | Role::Input(_)))
+                .enumerate()
+                .map(|(k, s)| (s.role, probe.generic(s.role, 0.7 + 0.01 * (k % 13) as f64)))
+                .collect();
+            let mut made = Car::with(table.clone(), model.clone(), &changes).expect("admissible values");
+            let mut set = Car::new(table.clone(), model.clone());
+            set.set_reals(&changes).expect("admissible values");
+            let saved = |car: &Car| {
+                let mut out = Writer::default();
+                car.save(&mut out);
+                out.bytes
+            };
+            let outputs = |car: &mut Car| -> Vec<u64> {
+                let mut values: Vec<f64> = (0..model.outputs.len()).map(|o| car.output(o)).collect();
+                values.extend((0..model.states.len()).map(|j| car.derivative(j)));
+                values.into_iter().map(f64::to_bits).collect()
+            };
+            assert_eq!(saved(&made), saved(&set), "{}", model.name);
+            assert_eq!(outputs(&mut made), outputs(&mut set), "{}", model.name);
+            for step in 0..6 {
+                let slopes: Vec<(usize, f64)> = (0..model.inputs.len()).map(|i| (i, if step % 2 == 1 { 0.3 } else { 0.0 })).collect();
+                for car in [&mut made, &mut set] {
+                    car.set_input_slopes(&slopes);
+                    car.step(step as f64 * 0.01, 0.01).expect("a step");
+                }
+                assert_eq!(outputs(&mut made), outputs(&mut set), "{} after step {step}", model.name);
+            }
+        }
     }
 }

@@ -6,7 +6,7 @@ use std::sync::{Arc, OnceLock};
 use super::car::{self, Car};
 use super::controller::{self, Controller};
 use super::road::{self, Road};
-use super::{AnyUnit, Table};
+use super::{AnyUnit, Role, Table};
 use ridefmu_core::error::{Error, Result};
 use ridefmu_core::model::Model;
 use ridefmu_core::models;
@@ -18,12 +18,9 @@ pub struct Definition {
     kind: Kind,
     /// The FMU's unpacked resources folder, where a unit finds the files it is given.
     resources: Option<PathBuf>,
-    /// The initial unknowns' dependencies, found once for both editions' descriptions (see
-    /// [`super::structure::initial_dependencies`]).
-    pub(crate) initial: Arc<OnceLock<Result<super::structure::Dependencies>>>,
-    /// The outputs' and the state derivatives' value dependencies, found once for FMI 3.0's
-    /// description (see [`super::structure::value_dependencies`]).
-    pub(crate) values: Arc<OnceLock<Result<(super::structure::ValueDependencies, super::structure::ValueDependencies)>>>,
+    /// Which variables depend on which, found once for both editions' descriptions (see
+    /// [`super::structure::probe`]).
+    pub(crate) found: Arc<OnceLock<Result<super::structure::Found>>>,
 }
 
 #[derive(Clone)]
@@ -62,27 +59,15 @@ impl Definition {
     fn car(model: Model, text: &str) -> Definition {
         let model = Arc::new(model);
         let table = Arc::new(car::table(&model, text.to_string()));
-        Definition { table, kind: Kind::Car(model), resources: None, initial: Arc::default(), values: Arc::default() }
+        Definition { table, kind: Kind::Car(model), resources: None, found: Arc::default() }
     }
 
     fn road(text: &str) -> Definition {
-        Definition {
-            table: Arc::new(road::table(text.to_string())),
-            kind: Kind::Road,
-            resources: None,
-            initial: Arc::default(),
-            values: Arc::default(),
-        }
+        Definition { table: Arc::new(road::table(text.to_string())), kind: Kind::Road, resources: None, found: Arc::default() }
     }
 
     fn controller(text: &str) -> Definition {
-        Definition {
-            table: Arc::new(controller::table(text.to_string())),
-            kind: Kind::Controller,
-            resources: None,
-            initial: Arc::default(),
-            values: Arc::default(),
-        }
+        Definition { table: Arc::new(controller::table(text.to_string())), kind: Kind::Controller, resources: None, found: Arc::default() }
     }
 
     /// The same definition, for an FMU unpacked with its resources in `folder`.
@@ -131,6 +116,22 @@ impl Definition {
             Kind::Car(model) => Car::new(self.table.clone(), model.clone()).into(),
             Kind::Road => Road::new(self.table.clone(), self.resources.clone()).into(),
             Kind::Controller => Controller::new(self.table.clone()).into(),
+        }
+    }
+
+    /// A new instance with the Integer values `integers`, then the Real values `reals`, set:
+    /// [`Definition::instantiate`] and the sets, with a car's matrices formed once.
+    pub fn instantiate_with(&self, integers: &[(Role, i32)], reals: &[(Role, f64)]) -> Result<AnyUnit> {
+        match &self.kind {
+            Kind::Car(model) if integers.is_empty() => Ok(Car::with(self.table.clone(), model.clone(), reals)?.into()),
+            _ => {
+                let mut unit = self.instantiate();
+                if !integers.is_empty() {
+                    unit.set_integers(integers)?;
+                }
+                unit.set_reals(reals)?;
+                Ok(unit)
+            }
         }
     }
 }
