@@ -1,7 +1,8 @@
 //! Which variables an output, state derivative or calculated parameter depends on, found by
 //! evaluating the unit at generic parameter values (distinct, irregular, admissible), where a
 //! zero is a structural zero: the same arithmetic runs with and without a perturbation of an
-//! unrelated known, so the result is bit-identical exactly when there is no dependency.
+//! unrelated known, so the result is bit-identical exactly when there is no dependency. A car's
+//! parameters are tried on the matrices its unknowns are read from (see `CarMatrices`).
 //! Integer parameters select among behaviours (a road's profile, say): the analysis is repeated
 //! with each of them at every other admissible value, and the dependencies are the union.
 
