@@ -155,10 +155,7 @@ pub fn linear_dependencies(definition: &Definition, rows: Rows) -> Result<Linear
                 Known::Input(i) => {
                     let role = Role::Input(i);
                     let (was, moved) = (unit.real(role), unit.generic(role, generic(i, 4)));
-                    unit.set_reals(&[(role, moved)]).map_err(unprobed)?;
-                    let changed = outputs(&mut unit);
-                    unit.set_reals(&[(role, was)]).map_err(unprobed)?;
-                    Ok(Some(changed))
+                    moved_and_back(&mut unit, role, moved, was, |unit| Ok(outputs(unit))).map(Some)
                 }
                 Known::State(_) => Ok(None),
             })
@@ -264,6 +261,15 @@ pub type ValueDependencies = Vec<(Vec<usize>, bool)>;
 /// derivative.
 pub fn is_initial_unknown(role: Role) -> bool {
     matches!(role, Role::Output(_) | Role::Calculated(_) | Role::Derivative(_))
+}
+
+/// What `read` reads of `unit` with the Real of `role` (a start value or an input, which
+/// changes no matrix) set to `moved`, the value then set back to `was`.
+fn moved_and_back<T>(unit: &mut AnyUnit, role: Role, moved: f64, was: f64, read: impl FnOnce(&mut AnyUnit) -> Result<T>) -> Result<T> {
+    unit.set_reals(&[(role, moved)]).map_err(unprobed)?;
+    let read = read(unit)?;
+    unit.set_reals(&[(role, was)]).map_err(unprobed)?;
+    Ok(read)
 }
 
 /// Adds `known` to the dependencies of every unknown `u` where `moved(u)`.
@@ -428,10 +434,8 @@ fn probe_dependencies(definition: &Definition, probed: &dyn Fn()) -> Result<Foun
             values
         };
         for &k in &others {
-            let role = table.slots[reals[k]].role;
-            unit.set_reals(&[(role, moved_value(k))]).map_err(unprobed)?;
-            add_where_changed(&mut initial, &here, &read_initial(&mut unit), reals[k]);
-            unit.set_reals(&[(role, base[k])]).map_err(unprobed)?;
+            let changed = moved_and_back(&mut unit, table.slots[reals[k]].role, moved_value(k), base[k], |unit| Ok(read_initial(unit)))?;
+            add_where_changed(&mut initial, &here, &changed, reals[k]);
         }
         let reference = read_values(&mut unit, set, 0.5)?;
         let later = read_values(&mut unit, set, 1.75)?;
@@ -439,10 +443,9 @@ fn probe_dependencies(definition: &Definition, probed: &dyn Fn()) -> Result<Foun
             *timed |= a != b;
         }
         for &k in others.iter().filter(|&&k| table.variables[reals[k]].causality == Causality::Parameter) {
-            let role = table.slots[reals[k]].role;
-            unit.set_reals(&[(role, moved_value(k))]).map_err(unprobed)?;
-            add_where_changed(&mut values, &reference, &read_values(&mut unit, set, 0.5)?, reals[k]);
-            unit.set_reals(&[(role, base[k])]).map_err(unprobed)?;
+            let changed =
+                moved_and_back(&mut unit, table.slots[reals[k]].role, moved_value(k), base[k], |unit| read_values(unit, set, 0.5))?;
+            add_where_changed(&mut values, &reference, &changed, reals[k]);
         }
         let matrices = |values: &[f64]| model.map(|model| CarMatrices::new(model, table, &reals, values, linear)).transpose();
         let at_base = matrices(&base)?;
